@@ -1,0 +1,38 @@
+// roadfuse: process planning for fused filament fabrication. This is only the front end;
+// the work is done by the libraries under src/.
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/version.hpp"
+
+int main(int argc, char** argv) {
+    using namespace roadfuse;
+    CLI::App app{"roadfuse: predict and close the gaps between adjacent FFF roads", "roadfuse"};
+    app.set_version_flag("--version", std::string("roadfuse ") + kVersion);
+    app.require_subcommand(1);
+    cli::Runner run;
+    cli::add_calibrate(app, run);
+    cli::add_materials(app, run);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return cli::kInputError;
+    }
+    try {
+        return run ? run() : cli::kOk;
+    } catch (const InputError& e) {
+        std::cerr << "roadfuse: " << e.what() << "\n";
+        return cli::kInputError;
+    } catch (const NumericalError& e) {
+        std::cerr << "roadfuse: numerical failure: " << e.what() << "\n";
+        return cli::kNumericalError;
+    }
+}

@@ -1,0 +1,12 @@
+# Writes OUTPUT: a C++ source holding every bundled material file as a string.
+file(GLOB files "${MATERIAL_DIR}/*.toml")
+list(SORT files)
+set(body "// Generated from materials/*.toml by embed_materials.cmake.\n#include \"materials/embedded.hpp\"\nnamespace roadfuse::materials {\nconst std::vector<EmbeddedMaterial>& embedded_materials() {\n    static const std::vector<EmbeddedMaterial> all = {\n")
+foreach(f IN LISTS files)
+  get_filename_component(name "${f}" NAME_WE)
+  file(READ "${f}" text)
+  string(APPEND body "        {\"${name}\", R\"roadfuse_toml(${text})roadfuse_toml\"},\n")
+endforeach()
+string(APPEND body "    };\n    return all;\n}\n}  // namespace roadfuse::materials\n")
+file(WRITE "${OUTPUT}.tmp" "${body}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
