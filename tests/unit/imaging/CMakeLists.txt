@@ -1,0 +1,3 @@
+roadfuse_add_test(imaging_tests
+  SOURCES test_canvas.cpp
+  LIBS roadfuse_imaging)
