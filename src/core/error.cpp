@@ -4,9 +4,14 @@ namespace roadfuse {
 
 std::string format_location(const SourceLocation& where) {
     if (where.file.empty()) return {};
-    std::string s = where.file;
-    if (where.line) s += ":" + std::to_string(*where.line);
-    return s + ": ";
+    std::string s;
+    s.append(where.file);
+    if (where.line) {
+        s.push_back(':');
+        s.append(std::to_string(*where.line));
+    }
+    s.append(": ");
+    return s;
 }
 
 InputError::InputError(SourceLocation where, const std::string& message)

@@ -1,0 +1,1 @@
+roadfuse_add_test(calibration_tests SOURCES test_feed.cpp test_calibration.cpp LIBS roadfuse_calibration)

@@ -1,0 +1,159 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <string>
+
+#include "core/error.hpp"
+#include "materials/embedded.hpp"
+#include "materials/material_file.hpp"
+
+namespace roadfuse::materials {
+namespace {
+
+std::string onyx_text() {
+    for (const auto& e : embedded_materials())
+        if (e.name == "onyx") return std::string(e.toml);
+    return {};
+}
+
+// Replaces the line that sets `key` (first occurrence) with `replacement`.
+std::string with_line(const std::string& text, const std::string& key,
+                      const std::string& replacement) {
+    const std::regex line("(^|\n)" + key + " *=[^\n]*");
+    return std::regex_replace(text, line, "$1" + replacement,
+                              std::regex_constants::format_first_only);
+}
+
+std::string error_of(const std::string& text) {
+    try {
+        parse_material(text, "bad.toml");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(MaterialFile, EveryBundledMaterialParsesAndOnyxComesFirst) {
+    const auto names = bundled_material_names();
+    ASSERT_GE(names.size(), 4u);
+    EXPECT_EQ(names.front(), "onyx");
+    for (const char* n : {"onyx", "pa6", "pla", "petg"}) {
+        EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+        EXPECT_NO_THROW(load_material(n)) << n;
+    }
+}
+
+TEST(MaterialFile, ConvertsUnitsToSi) {
+    const Material m = load_material("onyx");
+    EXPECT_DOUBLE_EQ(m.process.nozzle_temperature_k, 270.0 + 273.15);
+    EXPECT_DOUBLE_EQ(m.fibre.diameter_m, 7e-6);
+    EXPECT_DOUBLE_EQ(m.fibre.length_m, 0.12e-3);
+    EXPECT_DOUBLE_EQ(m.process.filament_diameter_m, 1.75e-3);
+    EXPECT_DOUBLE_EQ(m.matrix.latent_heat_j_kg, 190000.0 * 0.25);  // heat of fusion x crystallinity
+}
+
+TEST(MaterialFile, RuleOfMixturesForTheComposite) {
+    const Material m = load_material("onyx");
+    const Composite c = composite_properties(m);
+    const double vf = m.fibre.volume_fraction;
+    EXPECT_DOUBLE_EQ(c.solid_density_kg_m3,
+                     vf * m.fibre.density_kg_m3 + (1 - vf) * m.matrix.solid_density_kg_m3);
+    const double mass_f = vf * m.fibre.density_kg_m3;
+    const double mass_m = (1 - vf) * m.matrix.melt_density_kg_m3;
+    EXPECT_NEAR(c.melt_specific_heat_j_kg_k,
+                (mass_f * m.fibre.specific_heat_j_kg_k + mass_m * m.matrix.melt_specific_heat_j_kg_k) /
+                    (mass_f + mass_m),
+                1e-9);
+    // The paper's Onyx: about 1.2 g/cm^3 (datasheet).
+    EXPECT_NEAR(c.solid_density_kg_m3, 1200.0, 30.0);
+    const Composite neat = composite_properties(load_material("pa6"));
+    EXPECT_DOUBLE_EQ(neat.max_liquid_fraction, 1.0);
+    EXPECT_DOUBLE_EQ(neat.fibre_viscosity_factor, 1.0);
+}
+
+TEST(MaterialFile, MissingKeyIsNamed) {
+    const std::string err = error_of(with_line(onyx_text(), "melt_density_kg_m3", ""));
+    EXPECT_NE(err.find("bad.toml"), std::string::npos) << err;
+    EXPECT_NE(err.find("matrix.melt_density_kg_m3"), std::string::npos) << err;
+    EXPECT_NE(err.find("missing"), std::string::npos) << err;
+}
+
+TEST(MaterialFile, WrongTypeIsNamedWithLine) {
+    const std::string text = with_line(onyx_text(), "melt_density_kg_m3",
+                                       "melt_density_kg_m3 = \"heavy\"");
+    const std::string err = error_of(text);
+    EXPECT_TRUE(std::regex_search(err, std::regex("^bad\\.toml:[0-9]+: "))) << err;
+    EXPECT_NE(err.find("must be a number"), std::string::npos) << err;
+}
+
+TEST(MaterialFile, NegativeDensityIsOutOfRangeWithTheAllowedRange) {
+    const std::string err = error_of(
+        with_line(onyx_text(), "solid_density_kg_m3", "solid_density_kg_m3 = -1130.0"));
+    EXPECT_NE(err.find("-1130"), std::string::npos) << err;
+    EXPECT_NE(err.find("(100, 5000)"), std::string::npos) << err;
+}
+
+TEST(MaterialFile, FibreFractionOutsideRangeIsRefused) {
+    for (const char* v : {"-0.1", "0.6", "0.75"}) {
+        const std::string err =
+            error_of(with_line(onyx_text(), "volume_fraction", std::string("volume_fraction = ") + v));
+        EXPECT_NE(err.find("fibre.volume_fraction"), std::string::npos) << v << ": " << err;
+    }
+}
+
+TEST(MaterialFile, TemperaturesOutOfOrderAreRefused) {
+    std::string err = error_of(
+        with_line(onyx_text(), "melting_temperature_c", "melting_temperature_c = 150.0"));
+    EXPECT_NE(err.find("out of order"), std::string::npos) << err;
+    err = error_of(with_line(onyx_text(), "nozzle_temperature_c", "nozzle_temperature_c = 190.0"));
+    EXPECT_NE(err.find("out of order"), std::string::npos) << err;
+}
+
+TEST(MaterialFile, UnknownKeysAndSectionsAreRefused) {
+    std::string err = error_of(onyx_text() + "\n[matrix2]\nx = 1\n");
+    EXPECT_NE(err.find("unknown key 'matrix2'"), std::string::npos) << err;
+    err = error_of(with_line(onyx_text(), "carreau_index", "carreau_index = 0.6\ncarreau_n = 0.6"));
+    EXPECT_NE(err.find("unknown key 'matrix.carreau_n'"), std::string::npos) << err;
+}
+
+TEST(MaterialFile, TomlSyntaxErrorNamesTheLine) {
+    const std::string err = error_of("name = \"x\"\n[matrix\n");
+    EXPECT_TRUE(std::regex_search(err, std::regex("^bad\\.toml:2: "))) << err;
+}
+
+TEST(MaterialFile, UnknownNameOrPathIsAnInputError) {
+    EXPECT_THROW(load_material("no-such-material"), InputError);
+}
+
+TEST(MaterialFile, JsonCarriesTheDocumentedKeys) {
+    const auto j = material_to_json(load_material("onyx"));
+    EXPECT_EQ(j["name"], "onyx");
+    for (const char* k : {"density_kg_m3", "specific_heat_j_kg_k", "conductivity_w_m_k",
+                          "max_liquid_fraction", "latent_heat_j_m3"})
+        EXPECT_TRUE(j["composite"].contains(k)) << k;
+    EXPECT_TRUE(j["matrix"].contains("density_kg_m3"));
+    EXPECT_TRUE(j["fibre"].contains("density_kg_m3"));
+    EXPECT_DOUBLE_EQ(j["fibre"]["volume_fraction"].get<double>(), 0.121);
+}
+
+TEST(MaterialFile, TheFieldTableCoversEveryKeyOfTheOnyxFile) {
+    // Every numeric key in the bundled file is described in the table (validation and docs
+    // come from one place).
+    const std::regex key_line("\n([a-z_0-9]+) *= *[-0-9]");
+    const std::string text = onyx_text();
+    int found = 0;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), key_line);
+         it != std::sregex_iterator(); ++it) {
+        const std::string key = (*it)[1];
+        const auto& fields = material_fields();
+        EXPECT_TRUE(std::any_of(fields.begin(), fields.end(),
+                                [&](const FieldSpec& f) { return f.key == key; }))
+            << key;
+        ++found;
+    }
+    EXPECT_GT(found, 25);
+}
+
+}  // namespace
+}  // namespace roadfuse::materials
