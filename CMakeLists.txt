@@ -23,7 +23,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 
 # Every module under src/ builds one library; the CLI links them.
-set(ROADFUSE_MODULES core materials calibration gcode mps scenes geometry imaging planning clog)
+set(ROADFUSE_MODULES core materials calibration gcode mps scenes geometry imaging planning clog check)
 foreach(module IN LISTS ROADFUSE_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
