@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "calibration/calibration.hpp"
 #include "core/atomic_file.hpp"
@@ -88,12 +87,14 @@ TEST_F(CalibrationFiles, MissingColumnIsNamed) {
 
 TEST_F(CalibrationFiles, NonNumberNamesTheRowAndColumn) {
     const std::string err = error_of("nozzle_height_mm,area_mm2,speed_mm_s\n0.2,0.1,18\n0.2,abc,18\n");
-    EXPECT_TRUE(std::regex_search(err, std::regex("m\\.csv:3: .*abc.*area_mm2"))) << err;
+    EXPECT_NE(err.find("m.csv:3: "), std::string::npos) << err;
+    EXPECT_NE(err.find("'abc'"), std::string::npos) << err;
+    EXPECT_NE(err.find("area_mm2"), std::string::npos) << err;
 }
 
 TEST_F(CalibrationFiles, NonPositiveValueNamesTheRow) {
     const std::string err = error_of("nozzle_height_mm,area_mm2,speed_mm_s\n0.2,0.1,0\n");
-    EXPECT_TRUE(std::regex_search(err, std::regex("m\\.csv:2: speed_mm_s = 0"))) << err;
+    EXPECT_NE(err.find("m.csv:2: speed_mm_s = 0"), std::string::npos) << err;
     EXPECT_NE(error_of("nozzle_height_mm,area_mm2,speed_mm_s\n0.2,nan,18\n"), "");
 }
 

@@ -1,7 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
+#include <algorithm>
+#include <cctype>
 #include <string>
 
 #include "core/error.hpp"
@@ -18,11 +19,20 @@ std::string onyx_text() {
 }
 
 // Replaces the line that sets `key` (first occurrence) with `replacement`.
-std::string with_line(const std::string& text, const std::string& key,
-                      const std::string& replacement) {
-    const std::regex line("(^|\n)" + key + " *=[^\n]*");
-    return std::regex_replace(text, line, "$1" + replacement,
-                              std::regex_constants::format_first_only);
+std::string with_line(std::string text, const std::string& key, const std::string& replacement) {
+    const std::size_t at = text.find("\n" + key + " ");
+    if (at == std::string::npos) return text;
+    const std::size_t end = text.find('\n', at + 1);
+    return text.replace(at + 1, end - at - 1, replacement);
+}
+
+// True when `err` starts with "FILE:LINE: ".
+bool starts_with_file_line(const std::string& err, const std::string& file) {
+    if (err.rfind(file + ":", 0) != 0) return false;
+    std::size_t i = file.size() + 1;
+    const std::size_t digits = i;
+    while (i < err.size() && std::isdigit(static_cast<unsigned char>(err[i]))) ++i;
+    return i > digits && err.compare(i, 2, ": ") == 0;
 }
 
 std::string error_of(const std::string& text) {
@@ -83,7 +93,7 @@ TEST(MaterialFile, WrongTypeIsNamedWithLine) {
     const std::string text = with_line(onyx_text(), "melt_density_kg_m3",
                                        "melt_density_kg_m3 = \"heavy\"");
     const std::string err = error_of(text);
-    EXPECT_TRUE(std::regex_search(err, std::regex("^bad\\.toml:[0-9]+: "))) << err;
+    EXPECT_TRUE(starts_with_file_line(err, "bad.toml")) << err;
     EXPECT_NE(err.find("must be a number"), std::string::npos) << err;
 }
 
@@ -119,7 +129,7 @@ TEST(MaterialFile, UnknownKeysAndSectionsAreRefused) {
 
 TEST(MaterialFile, TomlSyntaxErrorNamesTheLine) {
     const std::string err = error_of("name = \"x\"\n[matrix\n");
-    EXPECT_TRUE(std::regex_search(err, std::regex("^bad\\.toml:2: "))) << err;
+    EXPECT_EQ(err.rfind("bad.toml:2: ", 0), 0u) << err;
 }
 
 TEST(MaterialFile, UnknownNameOrPathIsAnInputError) {
@@ -140,13 +150,18 @@ TEST(MaterialFile, JsonCarriesTheDocumentedKeys) {
 TEST(MaterialFile, TheFieldTableCoversEveryKeyOfTheOnyxFile) {
     // Every numeric key in the bundled file is described in the table (validation and docs
     // come from one place).
-    const std::regex key_line("\n([a-z_0-9]+) *= *[-0-9]");
     const std::string text = onyx_text();
+    const auto& fields = material_fields();
     int found = 0;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), key_line);
-         it != std::sregex_iterator(); ++it) {
-        const std::string key = (*it)[1];
-        const auto& fields = material_fields();
+    std::size_t pos = 0;
+    while ((pos = text.find('\n', pos)) != std::string::npos) {
+        ++pos;
+        const std::size_t eq = text.find(" = ", pos);
+        const std::size_t eol = text.find('\n', pos);
+        if (eq == std::string::npos || eq > eol || !std::islower(text[pos])) continue;
+        const char first_value = text[eq + 3];
+        if (!(std::isdigit(static_cast<unsigned char>(first_value)) || first_value == '-')) continue;
+        const std::string key = text.substr(pos, text.find(' ', pos) - pos);
         EXPECT_TRUE(std::any_of(fields.begin(), fields.end(),
                                 [&](const FieldSpec& f) { return f.key == key; }))
             << key;
