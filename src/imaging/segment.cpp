@@ -1,0 +1,300 @@
+#include "imaging/segment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace roadfuse::imaging {
+
+const char* to_string(Contrast c) {
+    return c == Contrast::bright_road ? "bright_road" : "dark_road";
+}
+
+namespace {
+
+std::string fmt(double v, int digits = 1) {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(digits);
+    s << v;
+    return s.str();
+}
+
+cv::Mat view(const GreyImage& g) {
+    return cv::Mat(g.height, g.width, CV_32F, const_cast<float*>(g.pixels.data()));
+}
+
+int odd(int k) { return k % 2 == 0 ? k + 1 : k; }
+
+// Median then Gaussian: the median removes fibre specks and thin scratches without moving
+// edges, the Gaussian the remaining grain.
+cv::Mat denoise(const cv::Mat& f) {
+    cv::Mat med, out;
+    cv::medianBlur(f, med, 5);
+    cv::GaussianBlur(med, out, cv::Size(0, 0), 1.0);
+    return out;
+}
+
+double percentile(const cv::Mat& f, double q) {
+    std::vector<float> v;
+    const int step = std::max(1, static_cast<int>(f.total() / 200000));
+    const float* p = f.ptr<float>();
+    for (std::size_t i = 0; i < f.total(); i += step) v.push_back(p[i]);
+    const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+    return v[k];
+}
+
+cv::Mat otsu_bright(const cv::Mat& norm) {
+    cv::Mat u8, mask;
+    norm.convertTo(u8, CV_8U, 255.0);
+    cv::threshold(u8, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+    return mask;
+}
+
+double border_fraction(const cv::Mat& mask) {
+    const int w = mask.cols, h = mask.rows;
+    double on = 0;
+    for (int x = 0; x < w; ++x) on += (mask.at<uchar>(0, x) != 0) + (mask.at<uchar>(h - 1, x) != 0);
+    for (int y = 0; y < h; ++y) on += (mask.at<uchar>(y, 0) != 0) + (mask.at<uchar>(y, w - 1) != 0);
+    return on / (2.0 * (w + h));
+}
+
+// A smooth level surface: 1, x, y (plane) or also x^2, xy, y^2, in coordinates scaled to
+// [-1, 1]; `terms` is 1, 3 or 6.
+struct Surface {
+    std::vector<double> c;
+    double value(double u, double v) const {
+        const double t[6] = {1, u, v, u * u, u * v, v * v};
+        double s = 0;
+        for (std::size_t i = 0; i < c.size(); ++i) s += c[i] * t[i];
+        return s;
+    }
+};
+
+Surface fit_surface(const cv::Mat& values, const cv::Mat& mask, int terms) {
+    // Fitted on a grid of at most ~160 x 160 samples.
+    const int step = std::max(1, std::max(values.cols, values.rows) / 160);
+    std::vector<cv::Vec<double, 7>> rows;
+    for (int y = 0; y < values.rows; y += step)
+        for (int x = 0; x < values.cols; x += step)
+            if (mask.at<uchar>(y, x)) {
+                const double u = 2.0 * x / values.cols - 1.0, v = 2.0 * y / values.rows - 1.0;
+                rows.push_back({1, u, v, u * u, u * v, v * v, values.at<float>(y, x)});
+            }
+    const std::size_t n = rows.size();
+    if (n < 30) terms = 1;
+    else if (n < 300) terms = std::min(terms, 3);
+    Surface s;
+    if (n == 0) {
+        s.c = {0.0};
+        return s;
+    }
+    cv::Mat a(static_cast<int>(n), terms, CV_64F), b(static_cast<int>(n), 1, CV_64F);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int j = 0; j < terms; ++j) a.at<double>(static_cast<int>(i), j) = rows[i][j];
+        b.at<double>(static_cast<int>(i)) = rows[i][6];
+    }
+    cv::Mat coef;
+    cv::solve(a, b, coef, cv::DECOMP_SVD);
+    s.c.assign(coef.ptr<double>(), coef.ptr<double>() + terms);
+    return s;
+}
+
+struct Levels {
+    cv::Mat threshold;   ///< per-pixel threshold halfway between road and resin
+    double contrast;     ///< mean road minus resin level (signed)
+    double noise;        ///< resin residual standard deviation
+};
+
+// Resin level: quadratic over the whole field; road level: a plane over the road (it is
+// small, so a quadratic would extrapolate wildly). Their difference is kept within a factor
+// two of its mean so that the threshold never falls onto either level far from the road.
+Levels fit_levels(const cv::Mat& smooth, const cv::Mat& raw, const cv::Mat& road) {
+    const int k = odd(std::max(3, std::min(smooth.cols, smooth.rows) / 60));
+    const cv::Mat se = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
+    cv::Mat road_in, resin_in;
+    cv::erode(road, road_in, se);
+    cv::erode(~road, resin_in, se);
+    if (cv::countNonZero(road_in) < 10) road_in = road.clone();
+    const Surface resin = fit_surface(smooth, resin_in, 6);
+    const Surface level = fit_surface(smooth, road_in, 3);
+    cv::Mat b(smooth.size(), CV_32F), d(smooth.size(), CV_32F);
+    for (int y = 0; y < smooth.rows; ++y)
+        for (int x = 0; x < smooth.cols; ++x) {
+            const double u = 2.0 * x / smooth.cols - 1.0, v = 2.0 * y / smooth.rows - 1.0;
+            const double rb = resin.value(u, v);
+            b.at<float>(y, x) = static_cast<float>(rb);
+            d.at<float>(y, x) = static_cast<float>(level.value(u, v) - rb);
+        }
+    Levels out;
+    out.contrast = cv::mean(d, road_in)[0];
+    const double lo = 0.5 * std::abs(out.contrast), hi = 2.0 * std::abs(out.contrast);
+    const cv::Mat mag_lo = cv::max(cv::abs(d), lo);
+    const cv::Mat mag = cv::min(mag_lo, hi);
+    out.threshold = b + (out.contrast >= 0 ? 0.5 : -0.5) * mag;
+    cv::Scalar mean, sd;
+    cv::meanStdDev(raw - b, mean, sd, resin_in);
+    out.noise = sd[0];
+    return out;
+}
+
+struct Binarised {
+    cv::Mat road;   ///< 255 on road pixels, after morphology
+    Contrast contrast;
+    double cnr;
+};
+
+Binarised binarise(const cv::Mat& raw_norm, const cv::Mat& smooth) {
+    Binarised out;
+    const cv::Mat bright = otsu_bright(smooth);
+    // The resin surrounds the section: the class that holds most of the image border.
+    const bool bright_is_road = border_fraction(bright) < 0.5;
+    out.contrast = bright_is_road ? Contrast::bright_road : Contrast::dark_road;
+    cv::Mat road = bright_is_road ? bright : ~bright;
+    Levels lv{};
+    for (int pass = 0; pass < 2; ++pass) {
+        lv = fit_levels(smooth, raw_norm, road);
+        road = bright_is_road ? (smooth > lv.threshold) : (smooth < lv.threshold);
+    }
+    out.cnr = lv.noise > 0 ? std::abs(lv.contrast) / lv.noise : 1e9;
+    if ((lv.contrast > 0) != bright_is_road) out.cnr = 0;  // levels inverted: no real contrast
+    const int k = odd(std::max(3, std::min(smooth.cols, smooth.rows) / 120));
+    const cv::Mat se = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
+    cv::morphologyEx(road, road, cv::MORPH_OPEN, se);
+    cv::morphologyEx(road, road, cv::MORPH_CLOSE, se);
+    out.road = road;
+    return out;
+}
+
+std::vector<PixelPoint> to_points(const std::vector<cv::Point>& c, double epsilon) {
+    std::vector<cv::Point> simple;
+    cv::approxPolyDP(c, simple, epsilon, true);
+    std::vector<PixelPoint> out;
+    out.reserve(simple.size());
+    for (const auto& p : simple) out.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+    return out;
+}
+
+// A scale bar or a scratch: a straight, sharp-cornered, long thin object.
+bool is_bar_like(const std::vector<cv::Point>& contour) {
+    const cv::Rect r = cv::boundingRect(contour);
+    const double aspect = static_cast<double>(std::max(r.width, r.height)) /
+                          std::max(1, std::min(r.width, r.height));
+    const double fill = cv::contourArea(contour) / std::max(1.0, static_cast<double>(r.area()));
+    return aspect >= 6.0 && fill >= 0.85;
+}
+
+RoadShape measure(const cv::Mat& road, const std::vector<cv::Point>& outer) {
+    RoadShape s;
+    cv::Mat filled = cv::Mat::zeros(road.size(), CV_8U);
+    cv::drawContours(filled, std::vector<std::vector<cv::Point>>{outer}, 0, 255, cv::FILLED);
+    cv::Mat solid = filled & road;
+    const double filled_px = cv::countNonZero(filled);
+    // Holes smaller than a speck are not voids.
+    cv::Mat holes = filled & ~road, labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(holes, labels, stats, centroids, 8);
+    const double min_void = std::max(20.0, 0.002 * filled_px);
+    for (int i = 1; i < n; ++i)
+        if (stats.at<int>(i, cv::CC_STAT_AREA) < min_void) solid.setTo(255, labels == i);
+    s.area_px = cv::countNonZero(solid);
+    s.void_area_px = filled_px - s.area_px;
+    const cv::Rect r = cv::boundingRect(solid);
+    s.box = {r.x, r.y, r.x + r.width, r.y + r.height};
+    s.touches_border = r.x == 0 || r.y == 0 || r.x + r.width == road.cols ||
+                       r.y + r.height == road.rows;
+    const cv::Moments m = cv::moments(solid, true);
+    if (m.m00 > 0) s.centroid = {m.m10 / m.m00, m.m01 / m.m00};
+    s.outline = to_points(outer, 0.7);
+    std::vector<std::vector<cv::Point>> void_contours;
+    cv::findContours(filled & ~solid, void_contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    for (const auto& c : void_contours) s.voids.push_back(to_points(c, 0.7));
+    return s;
+}
+
+// Picks the road(s) among the objects, largest first; throws when the choice is ambiguous.
+std::vector<std::size_t> choose(const std::vector<double>& areas, int expected,
+                                std::vector<std::string>& warnings) {
+    const double largest = areas.front();
+    std::size_t road_sized = 0;
+    while (road_sized < areas.size() && areas[road_sized] >= 0.25 * largest) ++road_sized;
+    std::size_t take = road_sized;
+    if (expected > 0) {
+        take = std::min<std::size_t>(static_cast<std::size_t>(expected), areas.size());
+        if (take < areas.size() && areas[take] >= 0.5 * areas[take - 1]) {
+            throw InputError("found " + std::to_string(road_sized) +
+                             " objects of road size where " + std::to_string(expected) +
+                             " roads were expected: crop the photo to the road(s)");
+        }
+    } else if (road_sized > 2) {
+        throw InputError("found " + std::to_string(road_sized) +
+                         " objects of road size and cannot tell which is the road: crop the "
+                         "photo to the road(s) or pass --roads N");
+    }
+    const std::size_t minor = areas.size() - take;
+    if (minor > 0 && areas[take] >= 0.05 * largest) {
+        warnings.push_back("several candidates: " + std::to_string(minor) +
+                           " smaller object(s) ignored, the largest " +
+                           fmt(100.0 * areas[take] / largest) + " % of the road");
+    }
+    std::vector<std::size_t> idx(take);
+    for (std::size_t i = 0; i < take; ++i) idx[i] = i;
+    return idx;
+}
+
+}  // namespace
+
+Segmentation segment_roads(const GreyImage& image, const SegmentOptions& options) {
+    if (image.width < 16 || image.height < 16)
+        throw InputError("image of " + std::to_string(image.width) + " x " +
+                         std::to_string(image.height) + " px is too small to segment");
+    const cv::Mat raw = view(image);
+    const cv::Mat smooth0 = denoise(raw);
+    const double lo = percentile(smooth0, 0.005), hi = percentile(smooth0, 0.995);
+    if (!(hi - lo > 1e-3))
+        throw InputError("the image has no contrast (uniform grey): no road to segment");
+    const cv::Mat scaled = (smooth0 - lo) / (hi - lo);
+    const cv::Mat scaled_lo = cv::max(scaled, 0.0);
+    const cv::Mat smooth = cv::min(scaled_lo, 1.0);
+    const cv::Mat raw_norm = (raw - lo) / (hi - lo);
+    Binarised bin = binarise(raw_norm, smooth);
+    for (const auto& b : options.exclude)
+        bin.road(cv::Rect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0) &
+                 cv::Rect(0, 0, raw.cols, raw.rows))
+            .setTo(0);
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(bin.road.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    const double min_area = std::max(50.0, 0.002 * raw.total());
+    std::vector<std::pair<double, std::size_t>> objects;
+    for (std::size_t i = 0; i < contours.size(); ++i) {
+        const double a = cv::contourArea(contours[i]);
+        if (a >= min_area && !is_bar_like(contours[i])) objects.push_back({a, i});
+    }
+    if (objects.empty() || bin.cnr < 1.5)
+        throw InputError("no road found: no object of road size stands out from the resin" +
+                         std::string(bin.cnr < 1.5 ? " (contrast below the noise)" : ""));
+    std::sort(objects.begin(), objects.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    std::vector<double> areas;
+    for (const auto& o : objects) areas.push_back(o.first);
+    Segmentation seg;
+    seg.contrast = bin.contrast;
+    seg.contrast_to_noise = bin.cnr;
+    for (std::size_t k : choose(areas, options.expected_roads, seg.warnings))
+        seg.roads.push_back(measure(bin.road, contours[objects[k].second]));
+    std::sort(seg.roads.begin(), seg.roads.end(),
+              [](const RoadShape& a, const RoadShape& b) { return a.centroid.x < b.centroid.x; });
+    if (bin.cnr < 4.0)
+        seg.warnings.push_back("low contrast: road and resin differ by only " + fmt(bin.cnr) +
+                               " times the noise");
+    for (std::size_t i = 0; i < seg.roads.size(); ++i)
+        if (seg.roads[i].touches_border)
+            seg.warnings.push_back("road " + std::to_string(i + 1) +
+                                   " touches the image border: it may be cut off");
+    return seg;
+}
+
+}  // namespace roadfuse::imaging
