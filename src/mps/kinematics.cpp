@@ -1,0 +1,112 @@
+// Phases around the implicit solves: per-particle material state, explicit forces, the
+// pressure-gradient correction and the failure checks.
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "mps/phases.hpp"
+#include "mps/surface_tension.hpp"
+
+namespace roadfuse::mps::detail {
+
+void prepare_particles(State& s, const Params& p, Workspace& w) {
+    auto& q = s.particles;
+    const std::size_t n = q.size();
+    w.moving.assign(n, 0);
+    w.liquid_fraction.assign(n, 1.0);
+    w.density.assign(n, p.materials.front().density_kg_m3);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (q.kind[i] != Kind::Fluid) continue;
+        const FluidMaterial& m = p.materials[q.material[i]];
+        if (std::isnan(q.enthalpy[i]))
+            q.enthalpy[i] = materials::enthalpy_from_temperature(m.enthalpy, q.temperature[i]);
+        if (p.heat.enabled) {
+            q.temperature[i] = materials::temperature_from_enthalpy(m.enthalpy, q.enthalpy[i]);
+            w.liquid_fraction[i] = materials::matrix_liquid_fraction(m.enthalpy, q.enthalpy[i]);
+        }
+        w.density[i] = m.density_kg_m3;
+        const bool frozen = m.solid == SolidBehaviour::Frozen && is_solid(m, w.liquid_fraction[i]);
+        w.moving[i] = p.flow && !frozen;
+        if (frozen) q.velocity[i] = {};
+    }
+}
+
+void apply_explicit_forces(State& s, const Params& p, Workspace& w, double dt) {
+    auto& q = s.particles;
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (w.moving[i]) q.velocity[i] += dt * p.gravity_m_s2;
+    if (p.surface_tension.enabled) add_surface_tension(s, p, w, dt);
+}
+
+void correct_velocity(State& s, const Params& p, Workspace& w, double dt) {
+    auto& q = s.particles;
+    const double re = density_radius(p);
+    const double n0 = w.reference.density.n0;
+    const std::size_t n = q.size();
+    std::vector<Vec2> du(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!w.moving[i]) continue;
+        double pmin = q.pressure[i];
+        for_neighbours(s, p, w, i, re, [&](std::size_t j, Vec2, double, double) {
+            if (q.kind[j] != Kind::Dummy) pmin = std::min(pmin, q.pressure[j]);
+        });
+        Vec2 g;
+        for_neighbours(s, p, w, i, re, [&](std::size_t j, Vec2 r, double r2, double wij) {
+            if (q.kind[j] != Kind::Dummy) g += ((q.pressure[j] - pmin) * wij / r2) * r;
+        });
+        du[i] = (-dt * 2.0 / (n0 * w.density[i])) * g;
+    }
+    const bool periodic = p.domain.periodic_x_m > 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (w.moving[i]) {
+            q.velocity[i] += du[i];
+            q.position[i] += dt * du[i];
+        }
+        if (periodic && q.kind[i] != Kind::Dummy) {
+            const double x0 = p.domain.min.x;
+            q.position[i].x = x0 + std::fmod(std::fmod(q.position[i].x - x0, p.domain.periodic_x_m) +
+                                                 p.domain.periodic_x_m,
+                                             p.domain.periodic_x_m);
+        }
+    }
+}
+
+std::string failure_at(const State& s, std::size_t i, const std::string& what) {
+    const auto& q = s.particles;
+    std::ostringstream o;
+    o << what << " at particle " << i << " (" << kind_name(q.kind[i]) << ", x = "
+      << q.position[i].x << " m, y = " << q.position[i].y << " m)";
+    return o.str();
+}
+
+void fail(const State& s, const Params& p, double dt, const std::string& what) {
+    std::ostringstream o;
+    o << "MPS step " << s.step << " (t = " << s.time_s << " s, dt = " << dt << " s): " << what
+      << "; parameters: " << describe_parameters(p)
+      << "; rerun with a smaller courant number or dt_max, or a finer spacing";
+    throw NumericalError(o.str());
+}
+
+void check_state(const State& s, const Params& p, const Workspace& w, double dt) {
+    const auto& q = s.particles;
+    const auto& d = p.domain;
+    const double collapse = p.checks.collapse_factor * w.reference.density.n0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        const Vec2 x = q.position[i];
+        const Vec2 u = q.velocity[i];
+        if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(u.x) ||
+            !std::isfinite(u.y) || !std::isfinite(q.pressure[i]) ||
+            !std::isfinite(q.temperature[i]))
+            fail(s, p, dt, failure_at(s, i, "non-finite position, velocity, pressure or temperature"));
+        const bool outside_x = d.periodic_x_m <= 0.0 && (x.x < d.min.x || x.x > d.max.x);
+        if (outside_x || x.y < d.min.y || x.y > d.max.y)
+            fail(s, p, dt, failure_at(s, i, "particle left the domain"));
+        if (q.kind[i] == Kind::Fluid && q.number_density[i] > collapse)
+            fail(s, p, dt, failure_at(s, i, "number density collapsed (n = " +
+                                                std::to_string(q.number_density[i] /
+                                                               w.reference.density.n0) +
+                                                " n0)"));
+    }
+}
+
+}  // namespace roadfuse::mps::detail

@@ -1,0 +1,52 @@
+#pragma once
+// Symmetric positive definite sparse systems of the solver (pressure, viscosity, heat), held
+// in compressed rows and solved by preconditioned conjugate gradients (Eigen), warm-started
+// from the solution passed in.
+#include <vector>
+
+#include "mps/params.hpp"
+
+namespace roadfuse::mps {
+
+/// A square matrix in compressed sparse rows; each row's columns ascending. Symmetric, so the
+/// same arrays also read as compressed columns.
+struct CsrMatrix {
+    int rows = 0;
+    std::vector<int> row_start{0};
+    std::vector<int> column;
+    std::vector<double> value;
+
+    void clear(int n);
+    /// Ends the current row (after its entries were pushed in ascending column order).
+    void end_row() { row_start.push_back(static_cast<int>(column.size())); }
+    void push(int col, double v) {
+        column.push_back(col);
+        value.push_back(v);
+    }
+};
+
+struct CgSettings {
+    double tolerance = 1e-6;
+    int max_iterations = 1000;
+    Preconditioner preconditioner = Preconditioner::Jacobi;
+};
+
+struct CgResult {
+    int iterations = 0;
+    double relative_residual = 0.0;
+    bool converged = false;
+};
+
+/// Solves A x = b, starting from x (warm start); x must have A.rows entries.
+CgResult solve_cg(const CsrMatrix& a, const std::vector<double>& b, std::vector<double>& x,
+                  const CgSettings& settings);
+
+/// Same matrix, several right-hand sides (the preconditioner is built once).
+std::vector<CgResult> solve_cg_multi(const CsrMatrix& a, const std::vector<std::vector<double>>& b,
+                                     std::vector<std::vector<double>>& x,
+                                     const CgSettings& settings);
+
+/// y = A x.
+std::vector<double> multiply(const CsrMatrix& a, const std::vector<double>& x);
+
+}  // namespace roadfuse::mps

@@ -1,0 +1,53 @@
+#pragma once
+// Neighbour search by a cell-linked list rebuilt each step, O(N): particles are binned into
+// square cells at least as wide as the search radius, and each particle looks in its own and
+// the eight surrounding cells. The list is stored compressed (CSR), each particle's
+// neighbours sorted by index. The search radius carries a skin so that the list stays
+// complete while particles move within one step.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mps/vec2.hpp"
+
+namespace roadfuse::mps {
+
+/// The simulated box. With `periodic_x_m` > 0 the x direction wraps with that period
+/// starting at min.x; particles leaving the box otherwise are an error of the solver.
+struct Domain {
+    Vec2 min;
+    Vec2 max;
+    double periodic_x_m = 0.0;
+};
+
+/// to - from, the minimum image in a periodic x direction.
+inline Vec2 displacement(const Domain& d, Vec2 from, Vec2 to) {
+    Vec2 r = to - from;
+    if (d.periodic_x_m > 0.0) {
+        const double half = 0.5 * d.periodic_x_m;
+        if (r.x > half) r.x -= d.periodic_x_m;
+        else if (r.x < -half) r.x += d.periodic_x_m;
+    }
+    return r;
+}
+
+struct NeighbourList {
+    std::vector<int> start;  ///< size N + 1
+    std::vector<int> index;  ///< neighbours of i: index[start[i] .. start[i + 1])
+    double radius_m = 0.0;
+
+    std::size_t size() const { return start.empty() ? 0 : start.size() - 1; }
+};
+
+/// Reusable buffers of the cell-linked list (kept between steps to avoid reallocation).
+struct CellGrid {
+    std::vector<int> cell_of;
+    std::vector<int> cell_start;
+    std::vector<int> sorted;
+};
+
+/// All pairs closer than `radius_m` (each particle's list sorted, self excluded).
+void build_neighbours(const std::vector<Vec2>& position, const Domain& domain, double radius_m,
+                      NeighbourList& out, CellGrid& grid);
+
+}  // namespace roadfuse::mps

@@ -1,0 +1,84 @@
+#pragma once
+// Parameters of the semi-implicit MPS solver (SI units). Defaults follow the method paper and
+// Koshizuka's standard choices; every one can be changed by a scene or validation case.
+#include <vector>
+
+#include "mps/fluid_material.hpp"
+#include "mps/neighbours.hpp"
+#include "mps/vec2.hpp"
+
+namespace roadfuse::mps {
+
+enum class Preconditioner { Jacobi, IncompleteCholesky };
+enum class ViscosityMode { Implicit, Explicit, Off };
+
+struct KernelParams {
+    double spacing_m = 1e-3;              ///< l0, the initial particle spacing
+    double density_radius_factor = 2.1;   ///< r_e / l0 for n, gradient, divergence
+    double laplacian_radius_factor = 3.1; ///< r_e / l0 for the Laplacian (Eq. 13)
+    double min_distance_factor = 0.1;     ///< r clamp of Eq. 10, in l0
+    double skin_factor = 0.5;             ///< neighbour-list skin, in l0
+};
+
+struct PressureParams {
+    double delta = 0.1;              ///< weight of the density term in Eq. 15 (0 < delta < 1)
+    double surface_threshold = 0.97; ///< free surface when n* < threshold n0
+    bool clamp_negative = true;      ///< negative pressures set to 0 after the solve
+    /// Relative diagonal shift that keeps the matrix definite without a free surface (a
+    /// tiny artificial compressibility).
+    double regularisation = 1e-6;
+    double cg_tolerance = 1e-6;      ///< relative residual
+    int cg_max_iterations = 2000;
+    Preconditioner preconditioner = Preconditioner::IncompleteCholesky;
+};
+
+struct ViscosityParams {
+    ViscosityMode mode = ViscosityMode::Implicit;
+    int picard_iterations = 3;       ///< fixed-point passes for shear thinning
+    double picard_tolerance = 1e-3;  ///< relative change of velocity that ends them
+    double cg_tolerance = 1e-8;
+    int cg_max_iterations = 2000;
+};
+
+struct HeatParams {
+    bool enabled = false;
+    double ambient_temperature_k = 293.15;
+    double heat_transfer_coefficient_w_m2_k = 0.0;  ///< loss at free-surface particles
+    int newton_iterations = 6;
+    double newton_tolerance_k = 1e-4;
+    double cg_tolerance = 1e-9;
+    int cg_max_iterations = 2000;
+};
+
+struct SurfaceTensionParams {
+    bool enabled = false;
+    double radius_factor = 3.1;  ///< r_e / l0 of the Eq. 19 potential
+};
+
+struct TimeStepParams {
+    double courant = 0.2;
+    double surface_tension_factor = 0.25;  ///< dt <= f sqrt(rho l0^3 / (2 pi sigma))
+    double dt_max_s = 1e-3;
+    double dt_min_s = 1e-12;               ///< a smaller step is a numerical failure
+};
+
+struct CheckParams {
+    double collapse_factor = 4.0;  ///< n_i > factor n0 means the particles collapsed
+};
+
+struct Params {
+    KernelParams kernel;
+    PressureParams pressure;
+    ViscosityParams viscosity;
+    HeatParams heat;
+    SurfaceTensionParams surface_tension;
+    TimeStepParams time_step;
+    CheckParams checks;
+    Domain domain;
+    Vec2 gravity_m_s2{0.0, -9.81};
+    bool flow = true;  ///< false: particles stay put, only heat is solved
+    std::vector<FluidMaterial> materials{FluidMaterial{}};
+    std::vector<WallSurface> walls{WallSurface{}};
+};
+
+}  // namespace roadfuse::mps

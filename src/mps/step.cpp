@@ -1,0 +1,130 @@
+// The MPS time step as a list of named phases over an explicit state.
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "mps/phases.hpp"
+#include "mps/surface_tension.hpp"
+
+namespace roadfuse::mps {
+namespace {
+
+void predict_positions(State& s, const Workspace& w, double dt) {
+    auto& q = s.particles;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (w.moving[i] || q.kind[i] == Kind::MovingWall) q.position[i] += dt * q.velocity[i];
+    }
+}
+
+void build_neighbour_list(State& s, const Params& p, Workspace& w) {
+    const double l0 = p.kernel.spacing_m;
+    const double reach = std::max(p.kernel.laplacian_radius_factor,
+                                  p.surface_tension.enabled ? p.surface_tension.radius_factor
+                                                            : 0.0);
+    build_neighbours(s.particles.position, p.domain, (reach + p.kernel.skin_factor) * l0,
+                     w.neighbours, w.grid);
+}
+
+}  // namespace
+
+Reference make_reference(const Params& p) {
+    const auto& k = p.kernel;
+    if (!(k.spacing_m > 0.0) || !(k.density_radius_factor > 1.0) ||
+        !(k.laplacian_radius_factor > 1.0))
+        throw InputError("MPS kernel: spacing must be positive and radii above one spacing");
+    if (!(p.pressure.delta >= 0.0 && p.pressure.delta < 1.0))
+        throw InputError("MPS pressure delta " + std::to_string(p.pressure.delta) +
+                         ": must be in [0, 1)");
+    if (p.materials.empty()) throw InputError("MPS parameters need at least one material");
+    Reference r;
+    r.density = lattice_constants(k.spacing_m, k.density_radius_factor * k.spacing_m);
+    r.laplacian = lattice_constants(k.spacing_m, k.laplacian_radius_factor * k.spacing_m);
+    const double sum = surface_lattice_sum(k.spacing_m, p.surface_tension.radius_factor);
+    for (const auto& m : p.materials)
+        r.surface_coefficient.push_back(surface_coefficient(m.surface_tension_n_m, k.spacing_m, sum));
+    for (const auto& wall : p.walls) r.wall_wetting.push_back(wall_wetting_factor(wall));
+    return r;
+}
+
+Workspace make_workspace(const Params& p) {
+    Workspace w;
+    w.reference = make_reference(p);
+    return w;
+}
+
+void initialise(State& s, const Params& p) {
+    auto& q = s.particles;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        const bool fluid = q.kind[i] == Kind::Fluid;
+        const std::size_t limit = fluid ? p.materials.size() : p.walls.size();
+        if (q.material[i] >= limit)
+            throw InputError("particle " + std::to_string(i) + " (" + kind_name(q.kind[i]) +
+                             ") has material index " + std::to_string(q.material[i]) +
+                             " but only " + std::to_string(limit) + " are defined");
+        if (fluid && std::isnan(q.enthalpy[i]))
+            q.enthalpy[i] = materials::enthalpy_from_temperature(
+                p.materials[q.material[i]].enthalpy, q.temperature[i]);
+    }
+}
+
+double stable_time_step(const State& s, const Params& p) {
+    const auto& q = s.particles;
+    const double l0 = p.kernel.spacing_m;
+    double umax = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (q.kind[i] != Kind::Dummy) umax = std::max(umax, norm(q.velocity[i]));
+    double dt = p.time_step.dt_max_s;
+    if (p.flow) {
+        if (umax > 0.0) dt = std::min(dt, p.time_step.courant * l0 / umax);
+        const double g = norm(p.gravity_m_s2);
+        if (g > 0.0) dt = std::min(dt, p.time_step.courant * std::sqrt(l0 / g));
+        if (p.surface_tension.enabled) {
+            for (const auto& m : p.materials) {
+                if (m.surface_tension_n_m <= 0.0) continue;
+                dt = std::min(dt, p.time_step.surface_tension_factor *
+                                      std::sqrt(m.density_kg_m3 * l0 * l0 * l0 /
+                                                (2.0 * M_PI * m.surface_tension_n_m)));
+            }
+        }
+    }
+    return dt;
+}
+
+std::string describe_parameters(const Params& p) {
+    std::ostringstream o;
+    o << "l0 = " << p.kernel.spacing_m << " m, courant = " << p.time_step.courant
+      << ", dt_max = " << p.time_step.dt_max_s << " s, delta = " << p.pressure.delta
+      << ", pressure cg_tolerance = " << p.pressure.cg_tolerance
+      << ", r_e = " << p.kernel.density_radius_factor << "/" << p.kernel.laplacian_radius_factor
+      << " l0";
+    return o.str();
+}
+
+void prepare_step(State& s, const Params& p, Workspace& w) {
+    detail::prepare_particles(s, p, w);
+    build_neighbour_list(s, p, w);
+}
+
+StepReport step(State& s, const Params& p, Workspace& w) {
+    StepReport r;
+    detail::prepare_particles(s, p, w);
+    const double dt = stable_time_step(s, p);
+    r.dt_s = dt;
+    if (!(dt >= p.time_step.dt_min_s))
+        detail::fail(s, p, dt, "time step " + std::to_string(dt) + " s below dt_min");
+    build_neighbour_list(s, p, w);
+    if (p.flow) {
+        detail::apply_explicit_forces(s, p, w, dt);
+        detail::solve_viscosity(s, p, w, dt, r);
+        predict_positions(s, w, dt);
+        detail::solve_pressure(s, p, w, dt, r);
+        detail::correct_velocity(s, p, w, dt);
+    }
+    if (p.heat.enabled) detail::solve_heat(s, p, w, dt, r);
+    detail::check_state(s, p, w, dt);
+    s.time_s += dt;
+    ++s.step;
+    return r;
+}
+
+}  // namespace roadfuse::mps

@@ -1,0 +1,3 @@
+roadfuse_add_test(mps_operator_tests
+  SOURCES test_operators.cpp test_matrices.cpp
+  LIBS roadfuse_mps Eigen3::Eigen)
