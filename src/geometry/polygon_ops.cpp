@@ -1,0 +1,149 @@
+// The only translation unit with CGAL's Boolean set operations (Epeck: exact constructions).
+#include "geometry/polygon_ops.hpp"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/minkowski_sum_2.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace roadfuse::geometry {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using CPoint = K::Point_2;
+using CPolygon = CGAL::Polygon_2<K>;
+using CPwh = CGAL::Polygon_with_holes_2<K>;
+using CSet = CGAL::Polygon_set_2<K>;
+
+// A CGAL polygon from a ring, without repeated vertices, counter-clockwise if `ccw`.
+// Returns an empty polygon for a degenerate ring (fewer than 3 vertices or no area).
+CPolygon to_cgal(const Ring& ring, bool ccw) {
+    CPolygon p;
+    for (const Point2& q : ring) {
+        if (!p.is_empty()) {
+            const CPoint& last = p.container().back();
+            if (CGAL::to_double(last.x()) == q.x && CGAL::to_double(last.y()) == q.y) continue;
+        }
+        p.push_back(CPoint(q.x, q.y));
+    }
+    while (p.size() > 1 && p.container().front() == p.container().back()) p.erase(p.vertices_end() - 1);
+    if (p.size() < 3 || std::abs(signed_area(ring)) == 0.0) return CPolygon();
+    if (!p.is_simple()) {
+        std::ostringstream s;
+        s << "polygon clean-up: a ring of " << p.size() << " vertices (area "
+          << signed_area(ring) << " m^2) intersects itself; the input outline is invalid";
+        throw NumericalError(s.str());
+    }
+    if ((p.orientation() == CGAL::COUNTERCLOCKWISE) != ccw) p.reverse_orientation();
+    return p;
+}
+
+Ring from_cgal(const CPolygon& p) {
+    Ring r;
+    r.reserve(p.size());
+    for (auto v = p.vertices_begin(); v != p.vertices_end(); ++v)
+        r.push_back({CGAL::to_double(v->x()), CGAL::to_double(v->y())});
+    return r;
+}
+
+Region from_set(const CSet& set) {
+    std::vector<CPwh> pieces;
+    set.polygons_with_holes(std::back_inserter(pieces));
+    Region out;
+    out.reserve(pieces.size());
+    for (const CPwh& pwh : pieces) {
+        if (pwh.is_unbounded()) continue;
+        PolygonWithHoles p{from_cgal(pwh.outer_boundary()), {}};
+        for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) p.holes.push_back(from_cgal(*h));
+        out.push_back(std::move(p));
+    }
+    return out;
+}
+
+CSet to_set(const Region& r) {
+    std::vector<CPolygon> outers;
+    std::vector<CPolygon> holes;
+    for (const auto& p : r) {
+        CPolygon o = to_cgal(p.outer, true);
+        if (!o.is_empty()) outers.push_back(std::move(o));
+        for (const Ring& h : p.holes) {
+            CPolygon c = to_cgal(h, true);
+            if (!c.is_empty()) holes.push_back(std::move(c));
+        }
+    }
+    CSet set;
+    if (!outers.empty()) set.join(outers.begin(), outers.end());
+    if (!holes.empty()) {
+        CSet cut;
+        cut.join(holes.begin(), holes.end());
+        set.difference(cut);
+    }
+    return set;
+}
+
+CPolygon box_polygon(const Box& b) {
+    CPolygon p;
+    p.push_back(CPoint(b.x_min, b.y_min));
+    p.push_back(CPoint(b.x_max, b.y_min));
+    p.push_back(CPoint(b.x_max, b.y_max));
+    p.push_back(CPoint(b.x_min, b.y_max));
+    return p;
+}
+
+}  // namespace
+
+Region union_of(const std::vector<Ring>& rings) {
+    std::vector<CPolygon> polys;
+    for (const Ring& r : rings) {
+        CPolygon p = to_cgal(r, true);
+        if (!p.is_empty()) polys.push_back(std::move(p));
+    }
+    CSet set;
+    if (!polys.empty()) set.join(polys.begin(), polys.end());
+    return from_set(set);
+}
+
+Region normalized(const Region& r) { return from_set(to_set(r)); }
+
+Region intersection(const Region& r, const Box& box) {
+    if (box.x_max <= box.x_min || box.y_max <= box.y_min) return {};
+    CSet set = to_set(r);
+    set.intersection(box_polygon(box));
+    return from_set(set);
+}
+
+Region difference(const Box& box, const Region& r) {
+    if (box.x_max <= box.x_min || box.y_max <= box.y_min) return {};
+    CSet set;
+    set.insert(box_polygon(box));
+    set.difference(to_set(r));
+    return from_set(set);
+}
+
+Region dilated(const Region& r, double radius, int sides) {
+    if (radius <= 0.0) return normalized(r);
+    // Circumradius chosen so that the pen's mean width is 2 radius: a straight edge moves out
+    // by `radius` on average over directions (within 0.6 % of it for 24 sides).
+    const double n = sides;
+    const double circum = radius * std::numbers::pi / (n * std::sin(std::numbers::pi / n));
+    CPolygon pen;
+    for (int i = 0; i < sides; ++i) {
+        const double t = 2.0 * std::numbers::pi * i / n;
+        pen.push_back(CPoint(circum * std::cos(t), circum * std::sin(t)));
+    }
+    std::vector<CPwh> pieces;
+    to_set(r).polygons_with_holes(std::back_inserter(pieces));
+    std::vector<CPwh> grown;
+    grown.reserve(pieces.size());
+    for (const CPwh& p : pieces) grown.push_back(CGAL::minkowski_sum_2(p, pen));
+    CSet set;
+    if (!grown.empty()) set.join(grown.begin(), grown.end());
+    return from_set(set);
+}
+
+}  // namespace roadfuse::geometry
