@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -59,8 +60,11 @@ INSTANTIATE_TEST_SUITE_P(ValidationData, TouchingRoads,
                          ::testing::Values(TouchingCase{0.4, 0.2, 10.7}, TouchingCase{0.4, 0.1, 5.4},
                                            TouchingCase{0.700, 0.179, 5.5}),
                          [](const auto& info) {
-                             return "w" + std::to_string(int(info.param.width_mm * 1000)) + "h" +
-                                    std::to_string(int(info.param.height_mm * 1000));
+                             char name[32];
+                             std::snprintf(name, sizeof name, "w%dh%d",
+                                           int(info.param.width_mm * 1000 + 0.5),
+                                           int(info.param.height_mm * 1000 + 0.5));
+                             return std::string(name);
                          });
 
 TEST(RoadModel, MassIsConservedAtEverySpacing) {
