@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "geometry/gap_figure.hpp"
+#include "planning/gap_png.hpp"
+#include "planning/recommend.hpp"
+
+namespace roadfuse::planning {
+namespace {
+
+constexpr double mm = 1e-3;
+const geometry::RoadSection kCaseE{0.179 * mm, 0.1185 * mm * mm};
+
+TEST(Slicer, PrusaWidthGivesTheSpacingAndCuraLineWidthIsTheSpacing) {
+    const SlicerSettings s = slicer_settings(kCaseE, 0.65 * mm);
+    const double h = kCaseE.height_m;
+    EXPECT_NEAR(s.prusa_extrusion_width_m - h * (1 - std::numbers::pi / 4), 0.65 * mm, 1e-15);
+    EXPECT_DOUBLE_EQ(s.cura_line_width_m, 0.65 * mm);
+    EXPECT_NEAR(s.nominal_spacing_m, kCaseE.area_m2 / h, 1e-15);
+    // Prusa's road of that width commands h x spacing: the multiplier restores the area.
+    EXPECT_NEAR(s.prusa_extrusion_multiplier * h * 0.65 * mm, kCaseE.area_m2, 1e-18);
+    EXPECT_NEAR(s.cura_flow_percent / 100 * h * 0.65 * mm, kCaseE.area_m2, 1e-18);
+    // The overlap that moves the joint from A/h to the spacing, as % of the road's width.
+    const double width = geometry::road_width_m(kCaseE);
+    EXPECT_NEAR(s.prusa_infill_overlap_percent, 100 * (s.nominal_spacing_m - 0.65 * mm) / width, 1e-9);
+    EXPECT_NEAR(s.cura_infill_overlap_percent,
+                100 * (s.nominal_spacing_m - 0.65 * mm) / s.nominal_spacing_m, 1e-9);
+    EXPECT_EQ(slicer_settings(kCaseE, 0.69 * mm).prusa_infill_overlap_percent, 0.0);
+}
+
+TEST(GapProbability, ZeroErrorsGiveCertaintyAndErrorsFollowTheNormalLaw) {
+    const StateModel m = geometric_state_model(kCaseE);
+    const double w = geometry::road_width_m(kCaseE), h = kCaseE.height_m;
+    Uncertainty none{0, 0, 200, 3};
+    EXPECT_EQ(gap_probability(m, 0.6 * mm, h, none).p_gap, 0.0);
+    EXPECT_EQ(gap_probability(m, 0.75 * mm, h, none).p_separated, 1.0);
+    // Spacing error only: P(separated at s) = P(s + sigma z >= w) = erfc((w - s)/(sigma sqrt 2))/2.
+    const double sigma = 0.011 * mm, s = w - 0.01 * mm;
+    Uncertainty u{sigma, 0, 20000, 5};
+    const GapProbability p = gap_probability(m, s, h, u);
+    const double exact = 0.5 * std::erfc((w - s) / (sigma * std::sqrt(2.0)));
+    const double se = std::sqrt(exact * (1 - exact) / u.samples);
+    EXPECT_NEAR(p.p_separated, exact, 4 * se);
+    EXPECT_GE(p.p_gap, p.p_separated);
+    EXPECT_EQ(gap_probability(m, s, h, u).p_gap, p.p_gap);  // deterministic for a seed
+    Uncertainty tilt{0, 0.01 * mm, 4000, 5};
+    EXPECT_GT(gap_probability(m, 0.69 * mm, h, tilt).p_gap, 0.0);
+    EXPECT_THROW(gap_probability(m, s, h, {-1.0, 0, 10, 1}), InputError);
+}
+
+TEST(Recommend, CaseERecommendsFullFusionMinusTheMargin) {
+    RecommendInput in{kCaseE};
+    in.current_spacing_m = 0.70 * mm;
+    in.uncertainty = Uncertainty{0.011 * mm, 0.005 * mm, 2000, 1};
+    const Recommendation r = recommend(in);
+    EXPECT_EQ(r.fidelity, "geometric");
+    EXPECT_NEAR(r.recommended_spacing_m, r.search.full_fusion_spacing_m - 0.011 * mm, 1e-15);
+    EXPECT_NEAR(r.search.critical_spacing_m, 0.700 * mm, 0.005 * mm);
+    ASSERT_TRUE(r.current);
+    EXPECT_EQ(r.current->gap.state, geometry::GapState::partial);
+    ASSERT_TRUE(r.p_recommended && r.p_current);
+    EXPECT_LT(r.p_recommended->p_gap, r.p_current->p_gap);
+    EXPECT_NEAR(r.slicer.spacing_m, r.recommended_spacing_m, 1e-15);
+}
+
+TEST(Recommend, MpsFidelitiesAreNotInThisBuildAndBadValuesAreRefused) {
+    for (const char* f : {"coarse", "standard", "fine"}) {
+        RecommendInput in{kCaseE};
+        in.fidelity = parse_fidelity(f);
+        try {
+            recommend(in);
+            FAIL() << f;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("not available in this build"), std::string::npos);
+        }
+    }
+    EXPECT_THROW(parse_fidelity("reference"), InputError);
+    RecommendInput big{kCaseE};
+    big.margin_m = 1.0 * mm;
+    EXPECT_THROW(recommend(big), InputError);
+}
+
+TEST(GapPng, WritesAPngOfTheFigure) {
+    const auto p = geometry::geometric_pair(kCaseE, 0.70 * mm);
+    const auto g = geometry::measure_gap(p.material, p.frame, {});
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("roadfuse-gap-" + std::to_string(::getpid()) + ".png");
+    write_gap_png(geometry::make_gap_figure(p.material, p.frame, g), path.string(), 300);
+    std::ifstream in(path, std::ios::binary);
+    char sig[8] = {};
+    in.read(sig, 8);
+    EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+    EXPECT_GT(std::filesystem::file_size(path), 1000u);
+    std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace roadfuse::planning
