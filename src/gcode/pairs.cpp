@@ -1,0 +1,282 @@
+// Adjacent road pairs of a layer, found through a uniform grid (linear in the layer's length).
+//
+// 1. Each road's segments are merged into straight pieces (consecutive segments whose points
+//    stay within kMergeDeviation of one chord), so arc chords do not multiply pairs.
+// 2. Pieces are rasterised into a grid with cells of at least the maximum spacing; candidates
+//    are the pieces of the 3 x 3 neighbouring cells.
+// 3. A piece pair is kept when the directions agree within the angle tolerance, they overlap
+//    along the longer one, and their mean perpendicular distance is within the maximum spacing.
+// 4. Piece pairs of the same two roads with consecutive pieces are joined into one road pair;
+//    it is kept when its total overlap reaches the minimum overlap.
+#include <algorithm>
+#include <cmath>
+
+#include "gcode/analysis.hpp"
+
+namespace roadfuse::gcode {
+namespace {
+
+constexpr double kMergeDeviation = 5e-6;  ///< m
+constexpr std::size_t kMaxPieceVertices = 64;
+
+struct Piece {
+    double x0, y0, x1, y1;
+    double len;
+    double t0, t1;       ///< print time at both ends
+    double area, speed;  ///< length-weighted means
+    std::uint32_t road, seq;
+    long line;
+};
+
+struct PiecePair {
+    std::uint32_t a, b;  ///< pieces; a is printed first
+    double overlap, spacing;
+    double ta, tb;       ///< print times at the middle of the overlap
+    bool p_first;        ///< the first piece tested is printed first
+};
+
+double dist_to_line(double px, double py, double ax, double ay, double bx, double by) {
+    const double dx = bx - ax, dy = by - ay, l = std::hypot(dx, dy);
+    if (l < 1e-12) return std::hypot(px - ax, py - ay);
+    return std::fabs((px - ax) * dy - (py - ay) * dx) / l;
+}
+
+/// Straight pieces of one road.
+void road_pieces(const Analysis& a, std::uint32_t road_index, std::vector<Piece>& out,
+                 std::vector<std::array<double, 2>>& verts) {
+    const auto segs = a.segments_of(a.roads[road_index]);
+    std::uint32_t seq = 0;
+    std::size_t i = 0;
+    while (i < segs.size()) {
+        const Segment& s0 = segs[i];
+        verts.clear();
+        verts.push_back({s0.x0, s0.y0});
+        verts.push_back({s0.x1, s0.y1});
+        double len = s0.length_m(), area = s0.area_m2 * len, speed = s0.speed_m_s * len;
+        double t_end = s0.t_start_s + (s0.speed_m_s > 0 ? len / s0.speed_m_s : 0.0);
+        std::size_t j = i + 1;
+        for (; j < segs.size() && verts.size() < kMaxPieceVertices; ++j) {
+            const Segment& s = segs[j];
+            bool ok = true;
+            for (std::size_t v = 1; v < verts.size() && ok; ++v)
+                ok = dist_to_line(verts[v][0], verts[v][1], s0.x0, s0.y0, s.x1, s.y1) <=
+                     kMergeDeviation;
+            // the new end must continue forward
+            const double fx = s.x1 - s0.x0, fy = s.y1 - s0.y0;
+            const double gx = verts.back()[0] - s0.x0, gy = verts.back()[1] - s0.y0;
+            if (!ok || fx * gx + fy * gy <= gx * gx + gy * gy) break;
+            const double l = s.length_m();
+            verts.push_back({s.x1, s.y1});
+            len += l, area += s.area_m2 * l, speed += s.speed_m_s * l;
+            t_end = s.t_start_s + (s.speed_m_s > 0 ? l / s.speed_m_s : 0.0);
+        }
+        const Segment& last = segs[j - 1];
+        const double chord = std::hypot(static_cast<double>(last.x1) - s0.x0,
+                                        static_cast<double>(last.y1) - s0.y0);
+        if (chord > 1e-9 && len > 0)
+            out.push_back({s0.x0, s0.y0, last.x1, last.y1, chord, s0.t_start_s, t_end,
+                           area / len, speed / len, road_index, seq++,
+                           static_cast<long>(s0.line)});
+        i = j;
+    }
+}
+
+struct Limits {
+    double cos_tol, max_spacing;
+};
+
+/// Tests two pieces; fills `pp` and returns true when they are a candidate pair.
+bool test_pair(const Piece& p, const Piece& q, const Limits& lim, PiecePair& pp) {
+    const double px = (p.x1 - p.x0) / p.len, py = (p.y1 - p.y0) / p.len;
+    const double qx = (q.x1 - q.x0) / q.len, qy = (q.y1 - q.y0) / q.len;
+    if (std::fabs(px * qx + py * qy) < lim.cos_tol) return false;
+    const bool p_base = p.len >= q.len;
+    const Piece& b = p_base ? p : q;
+    const Piece& o = p_base ? q : p;
+    const double bx = p_base ? px : qx, by = p_base ? py : qy;
+    const double s0 = (o.x0 - b.x0) * bx + (o.y0 - b.y0) * by;
+    const double s1 = (o.x1 - b.x0) * bx + (o.y1 - b.y0) * by;
+    const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(b.len, std::max(s0, s1));
+    if (hi - lo <= 1e-7 || std::fabs(s1 - s0) < 1e-12) return false;
+    auto offset = [&](double s) {  // signed distance of o's line from b's line at axis s
+        const double f = (s - s0) / (s1 - s0);
+        const double x = o.x0 + f * (o.x1 - o.x0) - b.x0, y = o.y0 + f * (o.y1 - o.y0) - b.y0;
+        return bx * y - by * x;
+    };
+    const double dl = offset(lo), dh = offset(hi);
+    const double mean = (dl >= 0) == (dh >= 0)
+                            ? 0.5 * (std::fabs(dl) + std::fabs(dh))
+                            : (dl * dl + dh * dh) / (2 * (std::fabs(dl) + std::fabs(dh)));
+    if (mean > lim.max_spacing) return false;
+    const double mid = 0.5 * (lo + hi);
+    const double tb = b.t0 + (b.t1 - b.t0) * mid / b.len;
+    const double to = o.t0 + (o.t1 - o.t0) * (mid - s0) / (s1 - s0);
+    pp.overlap = hi - lo;
+    pp.spacing = mean;
+    const double tp = p_base ? tb : to, tq = p_base ? to : tb;
+    pp.p_first = tp <= tq;
+    pp.ta = std::min(tp, tq);
+    pp.tb = std::max(tp, tq);
+    return true;
+}
+
+/// A uniform grid over one layer's pieces in compressed rows (cell -> pieces).
+struct Grid {
+    double x0 = 0, y0 = 0, cell = 1;
+    long nx = 1, ny = 1;
+    std::vector<std::uint32_t> start, items;
+    std::vector<std::uint32_t> piece_first, piece_cells;  ///< cells visited by each piece
+
+    long cx(double x) const { return std::clamp(static_cast<long>((x - x0) / cell), 0L, nx - 1); }
+    long cy(double y) const { return std::clamp(static_cast<long>((y - y0) / cell), 0L, ny - 1); }
+
+    void build(const std::vector<Piece>& pieces, double min_cell) {
+        double xa = 1e300, ya = 1e300, xb = -1e300, yb = -1e300, total = 0;
+        for (const auto& p : pieces) {
+            xa = std::min({xa, p.x0, p.x1}), xb = std::max({xb, p.x0, p.x1});
+            ya = std::min({ya, p.y0, p.y1}), yb = std::max({yb, p.y0, p.y1});
+            total += p.len;
+        }
+        x0 = xa, y0 = ya;
+        cell = std::max(min_cell, 1e-6);
+        const double budget = std::min(4.0 * static_cast<double>(pieces.size()) + total / cell + 1024.0,
+                                       double(1 << 21));
+        while (((xb - xa) / cell + 1) * ((yb - ya) / cell + 1) > budget) cell *= 1.5;
+        nx = static_cast<long>((xb - xa) / cell) + 1;
+        ny = static_cast<long>((yb - ya) / cell) + 1;
+        piece_first.assign(pieces.size() + 1, 0);
+        piece_cells.clear();
+        for (std::size_t i = 0; i < pieces.size(); ++i) {
+            piece_first[i] = static_cast<std::uint32_t>(piece_cells.size());
+            const auto& p = pieces[i];
+            const int n = static_cast<int>(std::min(p.len / (0.5 * cell), 1e7)) + 1;
+            std::uint32_t last = ~0u;
+            for (int k = 0; k <= n; ++k) {
+                const double f = static_cast<double>(k) / n;
+                const auto c = static_cast<std::uint32_t>(cy(p.y0 + f * (p.y1 - p.y0)) * nx +
+                                                          cx(p.x0 + f * (p.x1 - p.x0)));
+                if (c != last) piece_cells.push_back(c), last = c;
+            }
+        }
+        piece_first[pieces.size()] = static_cast<std::uint32_t>(piece_cells.size());
+        start.assign(static_cast<std::size_t>(nx * ny) + 1, 0);
+        for (auto c : piece_cells) ++start[c + 1];
+        for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+        items.resize(piece_cells.size());
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+            for (auto k = piece_first[i]; k < piece_first[i + 1]; ++k)
+                items[fill[piece_cells[k]]++] = static_cast<std::uint32_t>(i);
+    }
+};
+
+/// Joins piece pairs of the same two roads with consecutive pieces into road pairs.
+void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>& pieces,
+                std::vector<PiecePair>& pps, double min_overlap, std::vector<Pair>& out) {
+    std::sort(pps.begin(), pps.end(), [&](const PiecePair& x, const PiecePair& y) {
+        const auto& xa = pieces[x.a]; const auto& ya = pieces[y.a];
+        const auto& xb = pieces[x.b]; const auto& yb = pieces[y.b];
+        if (xa.road != ya.road) return xa.road < ya.road;
+        if (xb.road != yb.road) return xb.road < yb.road;
+        if (xa.seq != ya.seq) return xa.seq < ya.seq;
+        return xb.seq < yb.seq;
+    });
+    std::size_t i = 0;
+    while (i < pps.size()) {
+        std::size_t j = i + 1;
+        while (j < pps.size()) {
+            const auto& pa = pieces[pps[j - 1].a]; const auto& pb = pieces[pps[j - 1].b];
+            const auto& na = pieces[pps[j].a]; const auto& nb = pieces[pps[j].b];
+            const long da = static_cast<long>(na.seq) - static_cast<long>(pa.seq);
+            const long db = static_cast<long>(nb.seq) - static_cast<long>(pb.seq);
+            if (na.road != pa.road || nb.road != pb.road || da < 0 || da > 1 || db < -1 || db > 1)
+                break;
+            ++j;
+        }
+        double overlap = 0, spacing = 0, area[2] = {0, 0}, speed[2] = {0, 0};
+        long line[2] = {pieces[pps[i].a].line, pieces[pps[i].b].line};
+        for (std::size_t k = i; k < j; ++k) {
+            const auto& pp = pps[k];
+            overlap += pp.overlap;
+            spacing += pp.spacing * pp.overlap;
+            area[0] += pieces[pp.a].area * pp.overlap, area[1] += pieces[pp.b].area * pp.overlap;
+            speed[0] += pieces[pp.a].speed * pp.overlap, speed[1] += pieces[pp.b].speed * pp.overlap;
+            line[0] = std::min(line[0], pieces[pp.a].line);
+            line[1] = std::min(line[1], pieces[pp.b].line);
+        }
+        if (overlap >= min_overlap && overlap > 0) {
+            double acc = 0, delay = 0;
+            for (std::size_t k = i; k < j; ++k) {
+                acc += pps[k].overlap;
+                delay = pps[k].tb - pps[k].ta;
+                if (acc >= 0.5 * overlap) break;
+            }
+            Pair p;
+            p.layer = layer.index;
+            p.roads = {pieces[pps[i].a].road, pieces[pps[i].b].road};
+            p.z_m = layer.z_m;
+            p.layer_height_m = layer.height_m;
+            p.spacing_m = spacing / overlap;
+            p.overlap_m = overlap;
+            p.area_m2 = {area[0] / overlap, area[1] / overlap};
+            p.speed_m_s = {speed[0] / overlap, speed[1] / overlap};
+            p.delay_s = delay;
+            p.features = {a.roads[p.roads[0]].feature, a.roads[p.roads[1]].feature};
+            p.lines = {line[0], line[1]};
+            out.push_back(p);
+        }
+        i = j;
+    }
+}
+
+}  // namespace
+
+std::vector<Pair> find_pairs(const Analysis& a, const Options& o) {
+    const double nozzle = a.nozzle_m > 0 ? a.nozzle_m : 0.4e-3;
+    const Limits lim{std::cos(std::clamp(o.angle_tolerance_rad, 0.0, 1.5707)),
+                     o.max_spacing_m.value_or(2 * nozzle)};
+    const double min_overlap = o.min_overlap_m.value_or(nozzle);
+    std::vector<Pair> out;
+    std::vector<Piece> pieces;
+    std::vector<std::array<double, 2>> verts;
+    std::vector<PiecePair> pps;
+    std::vector<std::uint32_t> stamp;
+    Grid grid;
+    for (const Layer& layer : a.layers) {
+        if (layer.index < o.first_layer || layer.index > o.last_layer) continue;
+        pieces.clear();
+        for (auto r = layer.first_road; r < layer.end_road; ++r) road_pieces(a, r, pieces, verts);
+        if (pieces.size() < 2) continue;
+        grid.build(pieces, lim.max_spacing);
+        stamp.assign(pieces.size(), ~0u);
+        pps.clear();
+        for (std::uint32_t i = 0; i < pieces.size(); ++i) {
+            for (auto k = grid.piece_first[i]; k < grid.piece_first[i + 1]; ++k) {
+                const long c = grid.piece_cells[k];
+                const long cx = c % grid.nx, cy = c / grid.nx;
+                for (long y = std::max(0L, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y) {
+                    for (long x = std::max(0L, cx - 1); x <= std::min(grid.nx - 1, cx + 1); ++x) {
+                        const auto cell = static_cast<std::size_t>(y * grid.nx + x);
+                        for (auto it = grid.start[cell]; it < grid.start[cell + 1]; ++it) {
+                            const std::uint32_t j = grid.items[it];
+                            if (j <= i || stamp[j] == i) continue;
+                            stamp[j] = i;
+                            const Piece& p = pieces[i];
+                            const Piece& q = pieces[j];
+                            if (p.road == q.road && q.seq == p.seq + 1) continue;
+                            PiecePair pp;
+                            if (!test_pair(p, q, lim, pp)) continue;
+                            pp.a = pp.p_first ? i : j;
+                            pp.b = pp.p_first ? j : i;
+                            pps.push_back(pp);
+                        }
+                    }
+                }
+            }
+        }
+        join_pairs(a, layer, pieces, pps, min_overlap, out);
+    }
+    return out;
+}
+
+}  // namespace roadfuse::gcode
