@@ -1,0 +1,214 @@
+// `roadfuse clog`: nozzle clogging by fibre bridging (the seed document's second study),
+// Tier A (crowding / rod-jamming criterion) or Tier B (overdamped rigid-rod simulation).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "clog/crowding.hpp"
+#include "clog/nozzle.hpp"
+#include "clog/paper_cells.hpp"
+#include "cli/commands.hpp"
+#include "cli/output.hpp"
+#include "core/error.hpp"
+#include "core/json_output.hpp"
+#include "materials/material_file.hpp"
+
+namespace roadfuse::cli {
+namespace {
+
+struct ClogOptions {
+    std::string material = "onyx";
+    std::optional<double> fibre_length_mm;
+    std::optional<double> fibre_fraction;
+    std::optional<double> fibre_diameter_um;
+    double bore_mm = 2.0;
+    double outlet_mm = 0.45;
+    double cone_angle_deg = 45.0;
+    std::string insert;
+    std::optional<double> flow_rate_mm3_s;
+    std::optional<double> inlet_speed_mm_s;
+    std::string tier = "A";
+    int seeds = 1;
+    bool sweep = false;
+    std::string out;
+    bool json = false;
+};
+
+struct Inputs {
+    clog::FibreSpec fibre;
+    clog::NozzleGeometry nozzle;
+    double flow_rate_m3_s = 0;
+    std::string material;
+};
+
+Inputs resolve(const ClogOptions& o) {
+    Inputs in;
+    const auto m = materials::load_material(o.material);
+    in.material = m.name;
+    if (m.fibre.volume_fraction > 0.0) in.fibre = clog::fibre_from_material(m);
+    else if (!o.fibre_fraction)
+        throw InputError({m.source, std::nullopt, "fibre.volume_fraction"},
+                         "material '" + m.name + "' has no fibres; give --fibre-fraction, "
+                         "--fibre-length and --fibre-diameter");
+    if (o.fibre_length_mm) in.fibre.length_m = *o.fibre_length_mm * 1e-3;
+    if (o.fibre_fraction) in.fibre.volume_fraction = *o.fibre_fraction;
+    if (o.fibre_diameter_um) in.fibre.diameter_m = *o.fibre_diameter_um * 1e-6;
+    clog::validate(in.fibre);
+    in.nozzle.bore_radius_m = 0.5e-3 * o.bore_mm;
+    in.nozzle.outlet_radius_m = 0.5e-3 * o.outlet_mm;
+    in.nozzle.cone_half_angle_rad = o.cone_angle_deg * M_PI / 180.0;
+    clog::validate(in.nozzle);
+    if (!o.insert.empty()) in.nozzle.insert = clog::read_insert_csv(o.insert);
+    const double area_m2 = M_PI * in.nozzle.bore_radius_m * in.nozzle.bore_radius_m;
+    double speed_mm_s = 1.2;  // the document's inlet speed
+    if (o.inlet_speed_mm_s) speed_mm_s = *o.inlet_speed_mm_s;
+    if (!(speed_mm_s > 0.0) || !std::isfinite(speed_mm_s))
+        throw InputError({"", std::nullopt, "--inlet-speed"},
+                         "--inlet-speed " + fixed(speed_mm_s, 4) + ": must be positive");
+    in.flow_rate_m3_s = area_m2 * speed_mm_s * 1e-3;
+    if (o.flow_rate_mm3_s) {
+        if (!(*o.flow_rate_mm3_s > 0.0) || !std::isfinite(*o.flow_rate_mm3_s))
+            throw InputError({"", std::nullopt, "--flow-rate"},
+                             "--flow-rate " + fixed(*o.flow_rate_mm3_s, 4) + ": must be positive");
+        in.flow_rate_m3_s = *o.flow_rate_mm3_s * 1e-9;
+    }
+    return in;
+}
+
+nlohmann::json tier_a_json(const clog::TierAResult& a) {
+    return {{"verdict", clog::to_string(a.verdict)},
+            {"crowding", a.crowding},
+            {"contact_number", a.contact_number},
+            {"jamming_contact_number", a.jamming_contact_number},
+            {"tent_number", a.tent_number},
+            {"tent_half_angle_deg", a.tent_half_angle_rad * 180.0 / M_PI},
+            {"tent_radius_mm", a.tent_radius_m * 1e3}};
+}
+
+void print_tier_a(const clog::TierAResult& a) {
+    std::cout << "crowding phi L/d   " << fixed(a.crowding, 3) << "\n"
+              << "contact number N_c " << fixed(a.contact_number, 2) << "  (jamming at "
+              << fixed(a.jamming_contact_number, 1) << ")\n"
+              << "tent number        " << fixed(a.tent_number, 3) << "  (L sin "
+              << fixed(a.tent_half_angle_rad * 180.0 / M_PI, 1) << " deg / "
+              << fixed(a.tent_radius_m * 1e3, 3) << " mm)\n";
+}
+
+void print_inputs(const Inputs& in) {
+    std::cout << "fibres  L " << fixed(in.fibre.length_m * 1e3, 3) << " mm, d "
+              << fixed(in.fibre.diameter_m * 1e6, 2) << " um, V_f "
+              << fixed(in.fibre.volume_fraction * 100.0, 2) << " % (material " << in.material
+              << ")\nnozzle  bore " << fixed(in.nozzle.bore_radius_m * 2e3, 3) << " mm, outlet "
+              << fixed(in.nozzle.outlet_radius_m * 2e3, 3) << " mm, cone half-angle "
+              << fixed(in.nozzle.cone_half_angle_rad * 180.0 / M_PI, 1) << " deg"
+              << (in.nozzle.insert.empty() ? "" : ", with insert") << "\n";
+}
+
+int run_sweep(const ClogOptions& o, const Inputs& base) {
+    const auto t0 = std::chrono::steady_clock::now();
+    nlohmann::json cells = nlohmann::json::array();
+    TextTable t({"L_mm", "V_f_%", "phi_L/d", "N_c", "tent", "verdict", "paper", "agrees"});
+    int agree = 0, safe_misses = 0;
+    for (const auto& c : clog::paper_cells()) {
+        clog::FibreSpec f = base.fibre;
+        f.length_m = c.length_m;
+        f.volume_fraction = c.volume_fraction;
+        const auto a = clog::assess_tier_a(f, base.nozzle);
+        const bool predicted = a.verdict != clog::Verdict::flow;
+        const bool ok = predicted == c.bridging;
+        agree += ok;
+        safe_misses += (!ok && predicted);
+        const std::string paper = c.bridging ? "bridging" : "none";
+        cells.push_back({{"fibre_length_mm", c.length_m * 1e3},
+                         {"fibre_fraction", c.volume_fraction},
+                         {"verdict", clog::to_string(a.verdict)},
+                         {"paper_verdict", c.bridging ? "clog" : "flow"},
+                         {"crowding", a.crowding},
+                         {"contact_number", a.contact_number},
+                         {"tent_number", a.tent_number}});
+        t.add_row({fixed(c.length_m * 1e3, 2), fixed(c.volume_fraction * 100.0, 2),
+                   fixed(a.crowding, 2), fixed(a.contact_number, 2), fixed(a.tent_number, 2),
+                   clog::to_string(a.verdict), paper, ok ? "yes" : (predicted ? "safe" : "NO")});
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (o.json) {
+        nlohmann::json j = json_envelope();
+        j["tier"] = o.tier;
+        j["cells"] = cells;
+        j["agreeing_cells"] = agree;
+        j["safe_side_misses"] = safe_misses;
+        j["wall_s"] = wall;
+        print_json(j);
+        return kOk;
+    }
+    print_inputs(base);
+    t.print(std::cout);
+    std::cout << agree << " of 12 agree with the document (partial and clog count as bridging); "
+              << safe_misses << " misses on the safe side\n";
+    return kOk;
+}
+
+int run_clog(const ClogOptions& o) {
+    const Inputs in = resolve(o);
+    if (o.sweep) return run_sweep(o, in);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto a = clog::assess_tier_a(in.fibre, in.nozzle);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (o.json) {
+        nlohmann::json j = json_envelope();
+        j["tier"] = "A";
+        j.update(tier_a_json(a));
+        j["outflow_ratio"] = nullptr;
+        j["velocity_ratio"] = nullptr;
+        j["wall_s"] = wall;
+        print_json(j);
+        return kOk;
+    }
+    print_inputs(in);
+    print_tier_a(a);
+    std::cout << "verdict            " << clog::to_string(a.verdict) << "  (tier A, "
+              << fixed(wall * 1e3, 3) << " ms)\n";
+    return kOk;
+}
+
+}  // namespace
+
+void add_clog(CLI::App& app, Runner& run) {
+    auto o = std::make_shared<ClogOptions>();
+    auto* cmd = app.add_subcommand("clog", "Nozzle clogging by fibre bridging (tier A or B)");
+    cmd->add_option("--material", o->material, "Bundled material name or TOML file")
+        ->capture_default_str();
+    cmd->add_option("--fibre-length", o->fibre_length_mm, "Fibre length, mm (default: material)");
+    cmd->add_option("--fibre-fraction", o->fibre_fraction,
+                    "Fibre volume fraction, 0..0.6 (default: material)");
+    cmd->add_option("--fibre-diameter", o->fibre_diameter_um,
+                    "Fibre diameter, um (default: material)");
+    cmd->add_option("--bore", o->bore_mm, "Bore diameter, mm")->capture_default_str();
+    cmd->add_option("--outlet", o->outlet_mm, "Outlet diameter, mm")->capture_default_str();
+    cmd->add_option("--cone-angle", o->cone_angle_deg,
+                    "Cone half-angle, deg (assumed: not given by the document)")
+        ->capture_default_str();
+    cmd->add_option("--insert", o->insert,
+                    "Cone-sleeve insert wall: CSV with height_mm (above the lip), radius_mm");
+    auto* q = cmd->add_option("--flow-rate", o->flow_rate_mm3_s, "Volumetric flow rate, mm^3/s");
+    auto* v = cmd->add_option("--inlet-speed", o->inlet_speed_mm_s,
+                              "Mean melt speed in the bore, mm/s (default 1.2, the document's)");
+    q->excludes(v);
+    cmd->add_option("--tier", o->tier, "A: jamming criterion (ms); B: rod simulation (minutes)")
+        ->check(CLI::IsMember({"A", "B"}))
+        ->capture_default_str();
+    cmd->add_option("--seeds", o->seeds, "Tier B: random seeds per case")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    cmd->add_flag("--sweep", o->sweep, "The document's 12 cells beside its verdicts");
+    cmd->add_option("--out", o->out, "Tier B: directory for the orientation histogram PNG");
+    cmd->add_flag("--json", o->json, "JSON output");
+    cmd->callback([&run, o] { run = [o] { return run_clog(*o); }; });
+}
+
+}  // namespace roadfuse::cli

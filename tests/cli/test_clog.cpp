@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/run_cli.hpp"
+
+namespace roadfuse::test {
+namespace {
+
+TEST(CliClog, TierADefaultsToOnyxAndTheDocumentsNozzle) {
+    const auto r = run_cli("clog --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["tier"], "A");
+    EXPECT_EQ(j["verdict"], "flow");
+    for (const char* k : {"crowding", "contact_number", "tent_number", "wall_s"})
+        EXPECT_TRUE(j[k].is_number()) << k;
+    EXPECT_TRUE(j.contains("outflow_ratio"));
+    EXPECT_TRUE(j.contains("velocity_ratio"));
+    EXPECT_TRUE(j.contains("schema_version"));
+}
+
+TEST(CliClog, LongFibresClogAndOptionsOverrideTheMaterial) {
+    const auto r = run_cli("clog --fibre-length 0.45 --fibre-fraction 0.2668 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["verdict"], "clog");
+    EXPECT_NEAR(j["crowding"].get<double>(), 0.2668 * 450.0 / 7.0, 1e-9);
+    const auto wide = nlohmann::json::parse(
+        run_cli("clog --fibre-length 0.45 --fibre-fraction 0.2668 --outlet 1.0 --json").out);
+    EXPECT_LT(wide["tent_number"].get<double>(), 1.0);
+}
+
+TEST(CliClog, SweepListsTheDocumentsTwelveCells) {
+    const auto r = run_cli("clog --sweep --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["cells"].size(), 12u);
+    int agree = 0;
+    for (const auto& c : j["cells"]) {
+        for (const char* k : {"fibre_length_mm", "fibre_fraction", "verdict", "paper_verdict"})
+            EXPECT_TRUE(c.contains(k)) << k;
+        const bool predicted = c["verdict"] != "flow";
+        agree += predicted == (c["paper_verdict"] == "clog");
+    }
+    EXPECT_GE(agree, 10);
+    const auto text = run_cli("clog --sweep");
+    EXPECT_NE(text.out.find("bridging"), std::string::npos);
+}
+
+TEST(CliClog, BadInputExitsTwoNamingTheOption) {
+    auto r = run_cli("clog --fibre-fraction 0.8");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--fibre-fraction"), std::string::npos) << r.err;
+    r = run_cli("clog --outlet 3");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--bore"), std::string::npos) << r.err;
+    r = run_cli("clog --flow-rate 2 --inlet-speed 1");
+    EXPECT_EQ(r.exit_code, 2);
+    r = run_cli("clog --tier C");
+    EXPECT_EQ(r.exit_code, 2);
+    r = run_cli("clog --material pla");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("no fibres"), std::string::npos) << r.err;
+}
+
+TEST(CliClog, InsertFileErrorsNameFileAndLine) {
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("roadfuse-cli-insert-" + std::to_string(::getpid()) + ".csv");
+    std::ofstream(path) << "height_mm,radius_mm\n3.0,1.0\n0.0,abc\n";
+    const auto r = run_cli("clog --insert " + path.string());
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(path.string() + ":3:"), std::string::npos) << r.err;
+    std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace roadfuse::test
