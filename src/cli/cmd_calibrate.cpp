@@ -7,6 +7,7 @@
 
 #include "calibration/calibration.hpp"
 #include "calibration/feed.hpp"
+#include "cli/calibrate_photo.hpp"
 #include "cli/commands.hpp"
 #include "cli/output.hpp"
 #include "core/atomic_file.hpp"
@@ -26,6 +27,7 @@ struct CalibrateOptions {
     std::string csv;
     std::string output;
     bool json = false;
+    PhotoOptions photo;
 };
 
 double positive(const std::optional<double>& v, const char* option) {
@@ -152,14 +154,23 @@ void add_calibrate(CLI::App& app, Runner& run) {
     ca->excludes(epm);
     cmd->add_option("-o,--output", o->output, "Write a calibration file (with --csv)");
     cmd->add_flag("--json", o->json, "JSON output");
+    add_photo_options(*cmd, o->photo);
     cmd->callback([&run, o] {
-        if (!o->csv.empty()) {
+        if (photo_mode(o->photo)) {
+            if (o->area_mm2 || !o->csv.empty())
+                throw CLI::ValidationError("--photo", "excludes --area and --csv");
+            run = [o] {
+                const PhotoFeed feed{o->speed_mm_s, o->nozzle_mm, o->commanded_area_mm2, o->e_per_mm,
+                                     o->filament_diameter_mm};
+                return calibrate_photos(o->photo, feed, o->output, o->json);
+            };
+        } else if (!o->csv.empty()) {
             run = [o] { return calibrate_csv(*o); };
         } else if (o->area_mm2) {
             if (!o->output.empty()) throw CLI::ValidationError("--output", "needs --csv");
             run = [o] { return calibrate_single(*o); };
         } else {
-            throw CLI::RequiredError("--area or --csv");
+            throw CLI::RequiredError("--area, --csv or --photo");
         }
     });
 }

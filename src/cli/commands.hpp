@@ -15,5 +15,6 @@ using Runner = std::function<int()>;
 void add_calibrate(CLI::App& app, Runner& run);
 void add_materials(CLI::App& app, Runner& run);
 void add_clog(CLI::App& app, Runner& run);
+void add_compare(CLI::App& app, Runner& run);
 
 }  // namespace roadfuse::cli

@@ -297,4 +297,18 @@ Segmentation segment_roads(const GreyImage& image, const SegmentOptions& options
     return seg;
 }
 
+GreyImage road_mask(const Segmentation& seg, int width, int height) {
+    cv::Mat m = cv::Mat::zeros(height, width, CV_32F);
+    auto ring = [](const std::vector<PixelPoint>& pts) {
+        std::vector<cv::Point> out;
+        for (const auto& p : pts) out.push_back({static_cast<int>(p.x), static_cast<int>(p.y)});
+        return out;
+    };
+    for (const auto& r : seg.roads) {
+        cv::fillPoly(m, std::vector<std::vector<cv::Point>>{ring(r.outline)}, 1.0);
+        for (const auto& v : r.voids) cv::fillPoly(m, std::vector<std::vector<cv::Point>>{ring(v)}, 0.0);
+    }
+    return make_grey(width, height, m.ptr<float>());
+}
+
 }  // namespace roadfuse::imaging

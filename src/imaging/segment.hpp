@@ -53,4 +53,7 @@ struct Segmentation {
 /// message says what to do). Doubtful but usable results carry warnings.
 Segmentation segment_roads(const GreyImage& image, const SegmentOptions& options = {});
 
+/// The roads as a mask of `width` x `height` px: 1 on road material, 0 on resin and voids.
+GreyImage road_mask(const Segmentation& seg, int width, int height);
+
 }  // namespace roadfuse::imaging

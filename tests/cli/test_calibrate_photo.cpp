@@ -1,0 +1,200 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "cli/run_cli.hpp"
+#include "cli/synthetic_photo.hpp"
+
+namespace roadfuse::test {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("roadfuse-photo-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d / name;
+}
+
+Photo single_road() {
+    Photo p;
+    p.roads.push_back({240.3, 150.6, 350, 100});  // at 2 um/px: 0.70 x 0.20 mm
+    return p;
+}
+
+TEST(CalibratePhotoCli, MeasuresTheRoadAndAppliesEq20) {
+    const Photo p = single_road();
+    const fs::path img = scratch("road.pgm"), overlay = scratch("road-overlay.png");
+    p.write_pgm(img.string(), 16);
+    fs::remove(overlay);
+    const auto r = run_cli("calibrate --photo " + img.string() +
+                           " --um-per-px 2 --speed 18 --nozzle 0.4 --commanded-area 0.14 --overlay " +
+                           overlay.string() + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const double truth_mm2 = p.roads[0].area_px() * 4e-6;
+    const double area = j["area_mm2"].get<double>();
+    EXPECT_NEAR(area, truth_mm2, 0.02 * truth_mm2);
+    EXPECT_NEAR(j["width_mm"].get<double>(), 0.700, 2 * 0.002);
+    EXPECT_NEAR(j["height_mm"].get<double>(), 0.200, 2 * 0.002);
+    EXPECT_NEAR(j["void_area_mm2"].get<double>(), 0.0, 1e-4);
+    EXPECT_NEAR(j["ejection_speed_mm_s"].get<double>(), 4 * area * 18 / (std::numbers::pi * 0.16), 1e-9);
+    EXPECT_NEAR(j["flow_ratio"].get<double>(), area / 0.14, 1e-9);
+    EXPECT_EQ(j["roads"].size(), 1u);
+    EXPECT_EQ(j["contrast"], "bright_road");
+    EXPECT_EQ(j["scale_source"], "option");
+    EXPECT_EQ(j["overlay"], overlay.string());
+    EXPECT_GT(j["roads"][0]["contour_mm"].size(), 8u);
+    EXPECT_TRUE(j["warnings"].empty());
+    EXPECT_EQ(read_text(overlay).substr(1, 3), "PNG");
+}
+
+TEST(CalibratePhotoCli, DarkRoadOnBrightResinInA24BitBmp) {
+    Photo p = single_road();
+    p.road = 0.25;
+    p.resin = 0.7;
+    const fs::path img = scratch("dark.bmp");
+    p.write_bmp(img.string());
+    const auto r = run_cli("calibrate --photo " + img.string() + " --um-per-px 2 --speed 18 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["contrast"], "dark_road");
+    const double truth_mm2 = p.roads[0].area_px() * 4e-6;
+    EXPECT_NEAR(j["area_mm2"].get<double>(), truth_mm2, 0.02 * truth_mm2);
+    EXPECT_FALSE(j.contains("flow_ratio"));
+}
+
+TEST(CalibratePhotoCli, ScaleFromTheScaleBar) {
+    Photo p = single_road();
+    p.bar_x = 300.4;
+    p.bar_y = 270;
+    p.bar_length = 150.2;  // 300 um at 1.9973 um/px
+    const fs::path img = scratch("bar.pgm");
+    p.write_pgm(img.string());
+    const auto r = run_cli("calibrate --photo " + img.string() + " --scale-bar-um 300 --speed 18 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["scale_source"], "scale_bar");
+    EXPECT_NEAR(j["um_per_px"].get<double>(), 300 / 150.2, 0.005 * 2);
+    EXPECT_EQ(j["roads"].size(), 1u);
+    const double truth_mm2 = p.roads[0].area_px() * std::pow(300 / 150.2 * 1e-3, 2);
+    EXPECT_NEAR(j["area_mm2"].get<double>(), truth_mm2, 0.02 * truth_mm2);
+}
+
+TEST(CalibratePhotoCli, TwoRoadsAreListedAndTheAreaSplit) {
+    Photo p;
+    p.roads.push_back({130, 150, 200, 90});
+    p.roads.push_back({350, 152, 200, 90});
+    const fs::path img = scratch("two.pgm");
+    p.write_pgm(img.string());
+    const auto r = run_cli("calibrate --photo " + img.string() + " --um-per-px 2 --speed 18 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["roads"].size(), 2u);
+    EXPECT_EQ(j["road_count"], 2);
+    EXPECT_NEAR(j["area_per_road_mm2"].get<double>(), j["area_mm2"].get<double>() / 2, 1e-12);
+    for (int i = 0; i < 2; ++i)
+        EXPECT_NEAR(j["roads"][i]["area_mm2"].get<double>(), p.roads[0].area_px() * 4e-6,
+                    0.02 * p.roads[0].area_px() * 4e-6);
+    EXPECT_LT(j["roads"][0]["centroid_mm"][0].get<double>(), j["roads"][1]["centroid_mm"][0].get<double>());
+}
+
+TEST(CalibratePhotoCli, WarnsWhenTheRoadTouchesTheBorder) {
+    Photo p;
+    p.roads.push_back({100, 150, 300, 100});
+    const fs::path img = scratch("border.pgm");
+    p.write_pgm(img.string());
+    const auto r = run_cli("calibrate --photo " + img.string() + " --um-per-px 2 --speed 18");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("warning"), std::string::npos);
+    EXPECT_NE(r.err.find("border"), std::string::npos);
+    EXPECT_NE(r.out.find("ejection speed"), std::string::npos);
+}
+
+TEST(CalibratePhotoCli, BadInputsExit2WithAClearMessage) {
+    const fs::path empty = scratch("empty.png"), junk = scratch("junk.tif"), flat = scratch("flat.pgm");
+    { std::ofstream(empty.string()); }
+    { std::ofstream(junk.string()) << "II*\0 definitely not a TIFF"; }
+    Photo uniform;
+    uniform.noise = 0;
+    uniform.write_pgm(flat.string());
+    const fs::path road = scratch("noscale.pgm");
+    single_road().write_pgm(road.string());
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {"--photo " + empty.string() + " --um-per-px 2 --speed 18", "empty"},
+        {"--photo " + junk.string() + " --um-per-px 2 --speed 18", "cannot read"},
+        {"--photo /nonexistent/x.png --um-per-px 2 --speed 18", "no such file"},
+        {"--photo " + flat.string() + " --um-per-px 2 --speed 18", "no contrast"},
+        {"--photo " + road.string() + " --speed 18", "no scale"},
+        {"--photo " + road.string() + " --scale-bar-um 100 --speed 18", "no scale bar"},
+        {"--photo " + road.string() + " --um-per-px 2", "--speed"},
+        {"--photo " + road.string() + " --um-per-px -1 --speed 18", "positive"},
+    };
+    for (const auto& [args, text] : cases) {
+        const auto r = run_cli("calibrate " + args);
+        EXPECT_EQ(r.exit_code, 2) << args;
+        EXPECT_NE(r.err.find(text), std::string::npos) << args << "\n" << r.err;
+    }
+}
+
+TEST(CalibratePhotoCli, NoRoadInGrainExits2) {
+    Photo p;  // resin and grain only
+    const fs::path img = scratch("grain.pgm");
+    p.write_pgm(img.string());
+    const auto r = run_cli("calibrate --photo " + img.string() + " --um-per-px 2 --speed 18");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("no road found"), std::string::npos) << r.err;
+}
+
+TEST(CalibratePhotoCli, BatchFromAFolderWritesTheCalibrationFile) {
+    const fs::path dir = scratch("batch");
+    fs::create_directories(dir);
+    const double widths[] = {300, 350, 400};
+    for (int i = 0; i < 3; ++i) {
+        Photo p;
+        p.roads.push_back({240, 150, widths[i], 100});
+        p.seed = 10 + i;
+        p.write_pgm((dir / ("road" + std::to_string(i) + ".pgm")).string());
+    }
+    const fs::path feeds = dir / "feeds.csv", cal = scratch("photos.toml"), overlays = scratch("overlays");
+    std::ofstream(feeds.string()) << "photo,speed_mm_s,commanded_area_mm2,label\n"
+                                  << "road0.pgm,18,0.12,A\nroad1.pgm,24,0.13,B\nroad2.pgm,30,0.15,C\n";
+    fs::remove(cal);
+    const auto r = run_cli("calibrate --photo " + dir.string() + " --feeds " + feeds.string() +
+                           " --um-per-px 2 -o " + cal.string() + " --overlay " + overlays.string() + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["photos"].size(), 3u);
+    EXPECT_EQ(j["photos"][1]["label"], "B");
+    EXPECT_TRUE(j.contains("mean_flow_ratio"));
+    EXPECT_TRUE(j.contains("fit"));
+    const std::string toml = read_text(cal);
+    EXPECT_NE(toml.find("roadfuse-calibration"), std::string::npos);
+    EXPECT_NE(toml.find("label = 'C'"), std::string::npos) << toml;
+    EXPECT_TRUE(fs::exists(overlays / "road2-overlay.png"));
+    // The photo table alone selects its photos too.
+    const auto again = run_cli("calibrate --feeds " + feeds.string() + " --um-per-px 2");
+    EXPECT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_NE(again.out.find("flow ratio ="), std::string::npos) << again.out;
+}
+
+TEST(CalibratePhotoCli, BatchNeedsARowForEveryPhoto) {
+    const fs::path dir = scratch("batch2");
+    fs::create_directories(dir);
+    single_road().write_pgm((dir / "a.pgm").string());
+    single_road().write_pgm((dir / "b.pgm").string());
+    const fs::path feeds = dir / "feeds.csv";
+    std::ofstream(feeds.string()) << "photo,speed_mm_s\na.pgm,18\n";
+    const auto r = run_cli("calibrate --photo " + dir.string() + " --feeds " + feeds.string() + " --um-per-px 2");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("no row for photo 'b.pgm'"), std::string::npos) << r.err;
+    const auto two = run_cli("calibrate --photo " + dir.string() + " --um-per-px 2 --speed 18");
+    EXPECT_EQ(two.exit_code, 2);
+    EXPECT_NE(two.err.find("--feeds"), std::string::npos) << two.err;
+}
+
+}  // namespace
+}  // namespace roadfuse::test
