@@ -1,0 +1,112 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "check/check.hpp"
+#include "core/error.hpp"
+
+namespace roadfuse::check {
+namespace {
+namespace fs = std::filesystem;
+using geometry::GapState;
+
+std::string sample(const std::string& name) {
+    return std::string(ROADFUSE_SOURCE_DIR) + "/gcode/" + name;
+}
+
+CheckResult check_sample(const std::string& name, const CheckOptions& o = {}) {
+    return run_check(gcode::analyze_file(sample(name)), "onyx", o);
+}
+
+std::array<long, 3> counts(const CheckResult& r) {
+    std::array<long, 3> c{};
+    for (auto k : r.pair_class) ++c[static_cast<int>(r.classes[k].prediction.state)];
+    return c;
+}
+
+TEST(Check, PaperCaseDIsFused) {
+    const auto r = check_sample("paper-case-d-two-roads.gcode");
+    ASSERT_EQ(r.checked_pairs.size(), 1u);
+    EXPECT_EQ(worst_state(r), GapState::fused);
+    // Stadium width of case D is 0.790 mm: the critical spacing of the geometric model.
+    EXPECT_NEAR(r.classes[0].prediction.critical_spacing_m, 0.790e-3, 0.006e-3);
+}
+
+TEST(Check, PaperCaseEIsJoinedWithAGap) {
+    const auto r = check_sample("paper-case-e-two-roads.gcode");
+    ASSERT_EQ(r.checked_pairs.size(), 1u);
+    EXPECT_EQ(worst_state(r), GapState::partial);
+    const auto& p = r.classes[0].prediction;
+    EXPECT_GT(p.bottom_gap_m, 0.0);
+    EXPECT_NEAR(p.critical_spacing_m, 0.700e-3, 0.006e-3);
+    EXPECT_LT(p.full_fusion_spacing_m, 0.700e-3);
+}
+
+TEST(Check, SoundSquareFusedUnderExtrudedSquareSeparated) {
+    const auto sound = check_sample("square-sound.gcode");
+    ASSERT_GT(sound.checked_pairs.size(), 100u);
+    EXPECT_EQ(counts(sound)[2], 0);
+    EXPECT_GT(counts(sound)[0], 0.95 * sound.checked_pairs.size());
+    const auto under = check_sample("square-underextruded.gcode");
+    EXPECT_EQ(under.checked_pairs.size(), sound.checked_pairs.size());
+    EXPECT_GT(counts(under)[2], 0.9 * under.checked_pairs.size());
+    EXPECT_EQ(worst_state(under), GapState::separated);
+}
+
+TEST(Check, FlowRatioOverridesTheCommandedAreas) {
+    CheckOptions o;
+    o.flow_ratio = 0.8;  // the sound square printed with an extruder that slips 20 %
+    const auto r = check_sample("square-sound.gcode", o);
+    EXPECT_EQ(worst_state(r), GapState::separated);
+    o.flow_ratio = -1;
+    EXPECT_THROW(check_sample("square-sound.gcode", o), InputError);
+}
+
+TEST(Check, FewClassesForManyPairs) {
+    const auto r = check_sample("square-sound.gcode");
+    EXPECT_LT(r.classes.size() * 10, r.checked_pairs.size());
+}
+
+TEST(Check, CacheHitsOnTheSecondRunAndResultsAgree) {
+    const fs::path dir = fs::temp_directory_path() / ("roadfuse-check-cache-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    CheckOptions o;
+    o.cache_dir = dir.string();
+    const auto first = check_sample("square-underextruded.gcode", o);
+    EXPECT_EQ(first.cache_hits, 0);
+    const auto second = check_sample("square-underextruded.gcode", o);
+    EXPECT_EQ(second.cache_hits, static_cast<int>(second.classes.size()));
+    EXPECT_EQ(counts(first), counts(second));
+    fs::remove_all(dir);
+}
+
+TEST(Check, ParticleFidelityWithoutAParticleModelIsAnInputError) {
+    CheckOptions o;
+    o.fidelity = "standard";
+    EXPECT_THROW(check_sample("paper-case-e-two-roads.gcode", o), InputError);
+}
+
+TEST(Check, UndecidedClassesGoToTheParticleModelUpToTheCap) {
+    CheckOptions o;
+    o.fidelity = "coarse";
+    o.undecided_band_m = 1.0;  // everything undecided
+    int calls = 0;
+    o.particle_model = [&calls](const Conditions&) {
+        ++calls;
+        Prediction p;
+        p.state = GapState::separated;
+        p.model = "stub-for-test";
+        return p;
+    };
+    o.threads = 1;
+    o.max_simulations = 1;
+    const auto r = check_sample("square-sound.gcode", o);
+    EXPECT_EQ(calls, 1);
+    EXPECT_EQ(r.simulated_classes, 1);
+    EXPECT_EQ(r.undecided_left_to_geometric, static_cast<int>(r.classes.size()) - 1);
+    EXPECT_TRUE(r.classes[0].simulated);
+    EXPECT_EQ(r.classes[0].prediction.model, "stub-for-test");
+}
+
+}  // namespace
+}  // namespace roadfuse::check
