@@ -16,5 +16,6 @@ void add_calibrate(CLI::App& app, Runner& run);
 void add_materials(CLI::App& app, Runner& run);
 void add_clog(CLI::App& app, Runner& run);
 void add_compare(CLI::App& app, Runner& run);
+void add_recommend(CLI::App& app, Runner& run);
 
 }  // namespace roadfuse::cli

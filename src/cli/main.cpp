@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     cli::add_materials(app, run);
     cli::add_clog(app, run);
     cli::add_compare(app, run);
+    cli::add_recommend(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
