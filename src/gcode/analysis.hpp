@@ -61,6 +61,7 @@ struct Segment {
     float z = 0;           ///< m, at the segment's end
     float area_m2 = 0;     ///< cross-section area
     float speed_m_s = 0;   ///< feed rate
+    float width_m = 0;     ///< the slicer's stated width here (;WIDTH: and the like), 0 if none
     std::uint32_t line = 0;
     double length_m() const;
 };
@@ -70,7 +71,7 @@ struct Road {
     std::uint16_t feature = 0;  ///< index into Analysis::features
     std::uint8_t tool = 0;
     bool above_pitch = false;   ///< sits higher above the material below than the layer pitch
-    double width_m = 0;         ///< the slicer's stated width (;WIDTH:, ; tool W), 0 if none
+    double width_m = 0;         ///< stated width at the road's start (;WIDTH:, ; tool W), 0 if none
     double height_m = 0;        ///< height above the material below: stated, or the layer's
     std::uint32_t first_segment = 0, end_segment = 0;  ///< range in Analysis::segments
     long first_line = 0;
@@ -93,6 +94,7 @@ struct Pair {
     double spacing_m = 0;   ///< mean perpendicular distance of the centre lines over the overlap
     double overlap_m = 0;
     std::array<double, 2> area_m2{}, speed_m_s{};
+    std::array<double, 2> width_m{};  ///< stated widths over the overlap, 0 where none
     double delay_s = 0;     ///< between the passes at the middle of the overlap
     std::array<std::uint16_t, 2> features{};
     std::array<long, 2> lines{};  ///< first G-code line of each road's part of the pair

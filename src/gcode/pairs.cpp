@@ -23,7 +23,7 @@ struct Piece {
     double x0, y0, x1, y1;
     double len;
     double t0, t1;       ///< print time at both ends
-    double area, speed;  ///< length-weighted means
+    double area, speed, width;  ///< length-weighted means
     std::uint32_t road, seq;
     long line;
 };
@@ -33,6 +33,7 @@ struct PiecePair {
     double overlap, spacing;
     double ta, tb;       ///< print times at the middle of the overlap
     bool p_first;        ///< the first piece tested is printed first
+    bool hidden = false; ///< another road lies between the two
 };
 
 double dist_to_line(double px, double py, double ax, double ay, double bx, double by) {
@@ -52,7 +53,8 @@ void road_pieces(const Analysis& a, std::uint32_t road_index, std::vector<Piece>
         verts.clear();
         verts.push_back({s0.x0, s0.y0});
         verts.push_back({s0.x1, s0.y1});
-        double len = s0.length_m(), area = s0.area_m2 * len, speed = s0.speed_m_s * len;
+        double len = s0.length_m(), area = s0.area_m2 * len, speed = s0.speed_m_s * len,
+               width = s0.width_m * len;
         double t_end = s0.t_start_s + (s0.speed_m_s > 0 ? len / s0.speed_m_s : 0.0);
         std::size_t j = i + 1;
         for (; j < segs.size() && verts.size() < kMaxPieceVertices; ++j) {
@@ -67,7 +69,7 @@ void road_pieces(const Analysis& a, std::uint32_t road_index, std::vector<Piece>
             if (!ok || fx * gx + fy * gy <= gx * gx + gy * gy) break;
             const double l = s.length_m();
             verts.push_back({s.x1, s.y1});
-            len += l, area += s.area_m2 * l, speed += s.speed_m_s * l;
+            len += l, area += s.area_m2 * l, speed += s.speed_m_s * l, width += s.width_m * l;
             t_end = s.t_start_s + (s.speed_m_s > 0 ? l / s.speed_m_s : 0.0);
         }
         const Segment& last = segs[j - 1];
@@ -75,7 +77,7 @@ void road_pieces(const Analysis& a, std::uint32_t road_index, std::vector<Piece>
                                         static_cast<double>(last.y1) - s0.y0);
         if (chord > 1e-9 && len > 0)
             out.push_back({s0.x0, s0.y0, last.x1, last.y1, chord, s0.t_start_s, t_end,
-                           area / len, speed / len, road_index, seq++,
+                           area / len, speed / len, width / len, road_index, seq++,
                            static_cast<long>(s0.line)});
         i = j;
     }
@@ -139,8 +141,10 @@ struct Grid {
         }
         x0 = xa, y0 = ya;
         cell = std::max(min_cell, 1e-6);
-        const double budget = std::min(4.0 * static_cast<double>(pieces.size()) + total / cell + 1024.0,
-                                       double(1 << 21));
+        // Cells cost a prefix sum each: allow a fixed multiple of the work, never a bed's worth
+        // of empty cells per small layer.
+        const double budget = std::min(
+            32.0 * (static_cast<double>(pieces.size()) + total / cell) + 4096.0, double(1 << 23));
         while (((xb - xa) / cell + 1) * ((yb - ya) / cell + 1) > budget) cell *= 1.5;
         nx = static_cast<long>((xb - xa) / cell) + 1;
         ny = static_cast<long>((yb - ya) / cell) + 1;
@@ -170,6 +174,59 @@ struct Grid {
     }
 };
 
+/// Where `o` lies beside `b`: the interval of b's axis it covers and its side.
+struct Beside {
+    double lo, hi;
+    int side;
+};
+
+Beside beside(const Piece& b, const Piece& o) {
+    const double bx = (b.x1 - b.x0) / b.len, by = (b.y1 - b.y0) / b.len;
+    const double s0 = (o.x0 - b.x0) * bx + (o.y0 - b.y0) * by;
+    const double s1 = (o.x1 - b.x0) * bx + (o.y1 - b.y0) * by;
+    const double mx = 0.5 * (o.x0 + o.x1) - b.x0, my = 0.5 * (o.y0 + o.y1) - b.y0;
+    return {std::max(0.0, std::min(s0, s1)), std::min(b.len, std::max(s0, s1)),
+            bx * my - by * mx >= 0 ? 1 : -1};
+}
+
+/// Marks the piece pairs with a much closer piece on the same side over most of their overlap
+/// (three walls within the maximum spacing: the outer two are not adjacent).
+struct Occlusion {
+    std::vector<std::uint32_t> first, order;
+    std::vector<Beside> where;
+
+    void hide(const std::vector<Piece>& pieces, std::vector<PiecePair>& pps) {
+        first.assign(pieces.size() + 1, 0);
+        for (const auto& pp : pps) ++first[pp.a + 1], ++first[pp.b + 1];
+        for (std::size_t i = 1; i < first.size(); ++i) first[i] += first[i - 1];
+        order.resize(2 * pps.size());
+        where.resize(2 * pps.size());
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (std::uint32_t k = 0; k < pps.size(); ++k)
+            order[fill[pps[k].a]++] = k, order[fill[pps[k].b]++] = k;
+        for (std::uint32_t p = 0; p < pieces.size(); ++p) {
+            const auto b = order.begin() + first[p], e = order.begin() + first[p + 1];
+            std::sort(b, e, [&](auto x, auto y) { return pps[x].spacing < pps[y].spacing; });
+            for (auto x = first[p]; x < first[p + 1]; ++x) {
+                const PiecePair& q = pps[order[x]];
+                where[x] = beside(pieces[p], pieces[q.a == p ? q.b : q.a]);
+            }
+            for (auto x = first[p]; x < first[p + 1]; ++x) {
+                PiecePair& q = pps[order[x]];
+                const Beside& bq = where[x];
+                for (auto y = first[p]; y < x && !q.hidden; ++y) {
+                    if (pps[order[y]].spacing >= 0.75 * q.spacing) break;
+                    const Beside& br = where[y];
+                    const double common = std::min(bq.hi, br.hi) - std::max(bq.lo, br.lo);
+                    if (br.side == bq.side && common >= 0.5 * (bq.hi - bq.lo)) q.hidden = true;
+                }
+            }
+        }
+        pps.erase(std::remove_if(pps.begin(), pps.end(), [](const PiecePair& q) { return q.hidden; }),
+                  pps.end());
+    }
+};
+
 /// Joins piece pairs of the same two roads with consecutive pieces into road pairs.
 void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>& pieces,
                 std::vector<PiecePair>& pps, double min_overlap, std::vector<Pair>& out) {
@@ -189,11 +246,11 @@ void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>&
             const auto& na = pieces[pps[j].a]; const auto& nb = pieces[pps[j].b];
             const long da = static_cast<long>(na.seq) - static_cast<long>(pa.seq);
             const long db = static_cast<long>(nb.seq) - static_cast<long>(pb.seq);
-            if (na.road != pa.road || nb.road != pb.road || da < 0 || da > 1 || db < -1 || db > 1)
+            if (na.road != pa.road || nb.road != pb.road || da < 0 || da > 2 || db < -2 || db > 2)
                 break;
             ++j;
         }
-        double overlap = 0, spacing = 0, area[2] = {0, 0}, speed[2] = {0, 0};
+        double overlap = 0, spacing = 0, area[2] = {0, 0}, speed[2] = {0, 0}, width[2] = {0, 0};
         long line[2] = {pieces[pps[i].a].line, pieces[pps[i].b].line};
         for (std::size_t k = i; k < j; ++k) {
             const auto& pp = pps[k];
@@ -201,6 +258,7 @@ void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>&
             spacing += pp.spacing * pp.overlap;
             area[0] += pieces[pp.a].area * pp.overlap, area[1] += pieces[pp.b].area * pp.overlap;
             speed[0] += pieces[pp.a].speed * pp.overlap, speed[1] += pieces[pp.b].speed * pp.overlap;
+            width[0] += pieces[pp.a].width * pp.overlap, width[1] += pieces[pp.b].width * pp.overlap;
             line[0] = std::min(line[0], pieces[pp.a].line);
             line[1] = std::min(line[1], pieces[pp.b].line);
         }
@@ -220,6 +278,7 @@ void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>&
             p.overlap_m = overlap;
             p.area_m2 = {area[0] / overlap, area[1] / overlap};
             p.speed_m_s = {speed[0] / overlap, speed[1] / overlap};
+            p.width_m = {width[0] / overlap, width[1] / overlap};
             p.delay_s = delay;
             p.features = {a.roads[p.roads[0]].feature, a.roads[p.roads[1]].feature};
             p.lines = {line[0], line[1]};
@@ -241,6 +300,7 @@ std::vector<Pair> find_pairs(const Analysis& a, const Options& o) {
     std::vector<std::array<double, 2>> verts;
     std::vector<PiecePair> pps;
     std::vector<std::uint32_t> stamp;
+    Occlusion occlusion;
     Grid grid;
     for (const Layer& layer : a.layers) {
         if (layer.index < o.first_layer || layer.index > o.last_layer) continue;
@@ -251,29 +311,29 @@ std::vector<Pair> find_pairs(const Analysis& a, const Options& o) {
         stamp.assign(pieces.size(), ~0u);
         pps.clear();
         for (std::uint32_t i = 0; i < pieces.size(); ++i) {
+            const Piece& p = pieces[i];
             for (auto k = grid.piece_first[i]; k < grid.piece_first[i + 1]; ++k) {
-                const long c = grid.piece_cells[k];
-                const long cx = c % grid.nx, cy = c / grid.nx;
+                const long c = grid.piece_cells[k], cx = c % grid.nx, cy = c / grid.nx;
                 for (long y = std::max(0L, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y) {
-                    for (long x = std::max(0L, cx - 1); x <= std::min(grid.nx - 1, cx + 1); ++x) {
-                        const auto cell = static_cast<std::size_t>(y * grid.nx + x);
-                        for (auto it = grid.start[cell]; it < grid.start[cell + 1]; ++it) {
-                            const std::uint32_t j = grid.items[it];
-                            if (j <= i || stamp[j] == i) continue;
-                            stamp[j] = i;
-                            const Piece& p = pieces[i];
-                            const Piece& q = pieces[j];
-                            if (p.road == q.road && q.seq == p.seq + 1) continue;
-                            PiecePair pp;
-                            if (!test_pair(p, q, lim, pp)) continue;
-                            pp.a = pp.p_first ? i : j;
-                            pp.b = pp.p_first ? j : i;
-                            pps.push_back(pp);
-                        }
+                    const auto row = static_cast<std::size_t>(y * grid.nx);
+                    const auto lo = grid.start[row + static_cast<std::size_t>(std::max(0L, cx - 1))];
+                    const auto hi = grid.start[row + static_cast<std::size_t>(std::min(grid.nx - 1, cx + 1)) + 1];
+                    for (auto it = lo; it < hi; ++it) {  // three neighbouring cells of a row
+                        const std::uint32_t j = grid.items[it];
+                        if (j <= i || stamp[j] == i) continue;
+                        stamp[j] = i;
+                        const Piece& q = pieces[j];
+                        if (p.road == q.road && q.seq == p.seq + 1) continue;
+                        PiecePair pp;
+                        if (!test_pair(p, q, lim, pp)) continue;
+                        pp.a = pp.p_first ? i : j;
+                        pp.b = pp.p_first ? j : i;
+                        pps.push_back(pp);
                     }
                 }
             }
         }
+        occlusion.hide(pieces, pps);
         join_pairs(a, layer, pieces, pps, min_overlap, out);
     }
     return out;

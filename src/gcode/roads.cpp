@@ -136,9 +136,9 @@ void RoadBuilder::on_comment(std::string_view t, long line) {
         const auto w = t.find(" W");
         if (w != std::string_view::npos)
             if (auto v = number_after(t.substr(w + 2)); v && *v > 0 && *v < 100) width_m_ = *v * 1e-3;
-    } else if (t == "WIPE_START") {
+    } else if (t == "WIPE_START" || t == " WIPE_START") {
         in_wipe_ = true;
-    } else if (t == "WIPE_END") {
+    } else if (t == "WIPE_END" || t == " WIPE_END") {
         in_wipe_ = false;
     } else if (starts(t, " '") && out_.slicer.family == SlicerFamily::KISSlicer) {
         const auto q = t.find('\'', 2);  // KISSlicer: "; 'Perimeter', 0.4 [feed mm/s], ..."
@@ -179,7 +179,7 @@ void RoadBuilder::on_move(const Move& m) {
     } else {
         if (m.de < 0 && len > kTiny && !in_wipe_ && road_open_)
             warn(m.line, "move with negative E per mm inside a road; read as travel");
-        if (len > kTiny || std::fabs(dz) > kZStep) close_road();
+        if (len > kTiny || std::fabs(dz) > kZStep || m.de < 0) close_road();
         if (std::fabs(dz) > kZStep) z_moved_ = true;
     }
     t_ += dt;
@@ -188,8 +188,9 @@ void RoadBuilder::on_move(const Move& m) {
 void RoadBuilder::ensure_layer(const Move& m) {
     const double z = std::max(m.z0, m.z1);
     bool start = !layer_open_ || tag_pending_;
+    // A z change by travel starts a layer even in tagged files (a file appended to another).
+    if (!start && std::fabs(m.z0 - last_z_) > kZStep && z_moved_) start = true;
     if (!start && !any_tag_) {
-        if (std::fabs(m.z0 - last_z_) > kZStep && z_moved_) start = true;
         const auto& s = out_.slicer.settings;
         if (s.layer_height_m && z - layer_min_z_ > 0.99 * *s.layer_height_m + kZStep) start = true;
     }
@@ -237,6 +238,7 @@ void RoadBuilder::add_segment(double x0, double y0, double x1, double y1, double
     s.z = static_cast<float>(z);
     s.area_m2 = static_cast<float>(ratio);  // dE per length until resolve_units()
     s.speed_m_s = static_cast<float>(speed);
+    s.width_m = static_cast<float>(width_m_);
     s.line = static_cast<std::uint32_t>(std::min<long>(line, 0xFFFFFFFFL));
     out_.segments.push_back(s);
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 
 namespace roadfuse::gcode {
 namespace {
@@ -90,6 +91,15 @@ std::string inflate_all(const std::string& in) {
 }
 
 }  // namespace
+
+double model_area_m2(FlowModel model, double w, double h) {
+    switch (model) {
+        case FlowModel::Rectangle: return w * h;
+        case FlowModel::Ellipse: return std::numbers::pi / 4 * w * h;
+        case FlowModel::Stadium: break;
+    }
+    return h * (w - h * (1 - std::numbers::pi / 4));
+}
 
 std::string_view family_name(SlicerFamily f) {
     switch (f) {
@@ -206,6 +216,10 @@ void SettingsReader::comment(std::string_view text) {
         return;
     }
     // "key: value" forms of Cura, legacy Cura and ideaMaker headers.
+    if (starts(t, "Firmware:") && info_.flavor.empty()) {  // ideaMaker
+        info_.flavor = std::string(trim(t.substr(9)));
+        return;
+    }
     for (std::string_view k : {"Layer height:", "Filament Diameter #1:", "Dimension:",
                                "Basic settings: Layer height:"}) {
         if (starts(t, k)) {
@@ -242,7 +256,8 @@ void SettingsReader::key_value(std::string_view key, std::string_view value) {
                             "Layer height", "Basic settings: Layer height"})) {
         if (v > 0) s.layer_height_m = v * 1e-3;
     } else if (one_of(key, {"first_layer_height", "initial_layer_print_height", "layer_height_0",
-                            "firstSliceHeight", "bottom_thickness"})) {
+                            "firstSliceHeight"}) ||
+               (key == "bottom_thickness" && from_profile_string_)) {
         if (v > 0 && !percent) s.first_layer_height_m = v * 1e-3;
         if (v > 0 && percent && s.layer_height_m) s.first_layer_height_m = *s.layer_height_m * v / 100;
     } else if (key == "firstLayerHeightPercentage" && s.layer_height_m) {
@@ -277,13 +292,21 @@ SlicerInfo SettingsReader::finish() {
         cura_setting3_.clear();
     }
     if (!cura_profile_.empty()) {
+        from_profile_string_ = true;
         for (const auto& [k, v] : decode_cura_profile(cura_profile_)) key_value(k, v);
+        from_profile_string_ = false;
         cura_profile_.clear();
     }
     switch (info_.family) {
         case SlicerFamily::Cura: case SlicerFamily::CuraLegacy: case SlicerFamily::IdeaMaker:
-        case SlicerFamily::KiriMoto: case SlicerFamily::KISSlicer:
+        case SlicerFamily::KISSlicer: case SlicerFamily::Simplify3D:
             info_.flow_model = FlowModel::Rectangle;
+            break;
+        case SlicerFamily::KiriMoto:
+            info_.flow_model = FlowModel::Ellipse;
+            break;
+        case SlicerFamily::Slic3r:
+            info_.flow_model = starts(info_.version, "0.") ? FlowModel::Rectangle : FlowModel::Stadium;
             break;
         default:
             info_.flow_model = FlowModel::Stadium;

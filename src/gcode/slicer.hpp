@@ -26,8 +26,14 @@ enum class SlicerFamily {
 
 std::string_view family_name(SlicerFamily f);
 
-/// The flow model a slicer uses to turn width and height into an area per length.
-enum class FlowModel { Stadium, Rectangle };
+/// The flow model a slicer uses to turn width w and height h into an area per length:
+/// Stadium h (w - h (1 - pi/4)) (PrusaSlicer family, Slic3r 1.x), Rectangle w h (Cura,
+/// ideaMaker, KISSlicer, Simplify3D, Slic3r 0.9), Ellipse pi w h / 4 (Kiri:Moto). The last two
+/// were read off the corpus files (areas within 0.3 %).
+enum class FlowModel { Stadium, Rectangle, Ellipse };
+
+/// Area per length of a road of width w and height h under `model`, m^2.
+double model_area_m2(FlowModel model, double w, double h);
 
 /// What the settings block says (missing values stay empty).
 struct SlicerSettings {
@@ -72,6 +78,7 @@ private:
     std::string cura_setting3_;  ///< the ;SETTING_3 payload, joined
     std::string cura_profile_;   ///< base64 of ;CURA_PROFILE_STRING:
     bool identified_ = false;
+    bool from_profile_string_ = false;
     long comments_seen_ = 0;
 };
 

@@ -18,7 +18,7 @@ double median(std::vector<double>& v) {
 std::optional<double> intended_spacing_m(FlowModel model, double w1, double w2, double h) {
     if (!(w1 > 0 && w2 > 0)) return std::nullopt;
     const double w = 0.5 * (w1 + w2);
-    if (model == FlowModel::Rectangle) return w;
+    if (model != FlowModel::Stadium) return w;
     return w - h * (1 - std::numbers::pi / 4);
 }
 
@@ -44,10 +44,8 @@ Summary summarize(const Analysis& a) {
         acc.spacing.push_back(p.spacing_m);
         acc.overlap.push_back(p.overlap_m);
         acc.delay.push_back(p.delay_s);
-        const auto& r0 = a.roads[p.roads[0]];
-        const auto& r1 = a.roads[p.roads[1]];
-        double w0 = r0.width_m, w1 = r1.width_m;
-        if (a.slicer.flow_model == FlowModel::Rectangle) {  // Cura: line width = nozzle unless stated
+        double w0 = p.width_m[0], w1 = p.width_m[1];
+        if (a.slicer.flow_model != FlowModel::Stadium) {  // Cura: line width = nozzle unless stated
             if (w0 <= 0) w0 = a.nozzle_m;
             if (w1 <= 0) w1 = a.nozzle_m;
         }
