@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "geometry/boundary.hpp"
 #include "geometry/gap.hpp"
+#include "geometry/road_model.hpp"
 
 namespace roadfuse::geometry {
 namespace {
@@ -87,6 +88,43 @@ TEST(Boundary, RefusesBadSpacingAndNonFinitePositions) {
     EXPECT_THROW(boundary_from_particles({{0, 0}, {1, 0}, {0, 1}}, {0.0}), InputError);
     EXPECT_THROW(boundary_from_particles({{0, 0}, {1e-5, 0}, {0, NAN}}, {l0}), InputError);
     EXPECT_TRUE(boundary_from_particles({{0, 0}, {1e-5, 0}}, {l0}).empty());
+}
+
+}  // namespace
+}  // namespace roadfuse::geometry
+
+namespace roadfuse::geometry {
+namespace {
+
+// Lattice particles (spacing l0) whose cells' centres fall inside `material`.
+std::vector<Point2> particles_inside(const Region& material, double spacing) {
+    const Box b = bounding_box(material);
+    std::vector<Point2> pts;
+    for (double x = b.x_min + 0.5 * spacing; x < b.x_max; x += spacing)
+        for (double y = b.y_min + 0.5 * spacing; y < b.y_max; y += spacing)
+            for (const auto& p : material)
+                if (contains(p.outer, {x, y})) pts.push_back({x, y});
+    return pts;
+}
+
+TEST(Boundary, ParticlesOfTheGeometricPairMeasureLikeItsPolygons) {
+    // Case E at 0.70 mm: the polygons and a 7.5 um particle cloud of them give the same state
+    // and gaps within a particle spacing, through the same measuring code.
+    const double l = 7.5e-6;
+    const RoadSection e{0.179e-3, 0.1185e-6};
+    const GeometricPair pair = geometric_pair(e, 0.70e-3);
+    const std::vector<Point2> pts = particles_inside(pair.material, l);
+    const Region outline = boundary_from_particles(pts, {l});
+    EXPECT_LT(std::abs(check_area(outline, pts.size(), l).relative_error), 0.02);
+    EXPECT_NEAR(area(outline) / area(pair.material), 1.0, 0.03);
+    GapTolerances tol;
+    tol.particle_spacing_m = l;
+    const GapMetrics exact = measure_gap(pair.material, pair.frame, {});
+    const GapMetrics cloud = measure_gap(outline, pair.frame, tol);
+    EXPECT_EQ(cloud.state, exact.state);
+    EXPECT_NEAR(cloud.bottom_gap_m, exact.bottom_gap_m, 2 * l);
+    EXPECT_NEAR(cloud.top_gap_m, exact.top_gap_m, 2 * l);
+    EXPECT_NEAR(cloud.void_fraction, exact.void_fraction, 0.01);
 }
 
 }  // namespace
