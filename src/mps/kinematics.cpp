@@ -71,6 +71,29 @@ void correct_velocity(State& s, const Params& p, Workspace& w, double dt) {
     }
 }
 
+void resolve_collisions(State& s, const Params& p, const Workspace& w, double dt) {
+    auto& q = s.particles;
+    const double reach = p.collision.distance_factor * p.kernel.spacing_m;
+    const double e = p.collision.restitution;
+    std::vector<Vec2> dv(q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (!w.moving[i]) continue;
+        for_neighbours(s, p, w, i, reach, [&](std::size_t j, Vec2 r, double r2, double) {
+            const Vec2 n = (1.0 / std::sqrt(r2)) * r;
+            const double approach = dot(q.velocity[i] - q.velocity[j], n);
+            if (approach <= 0.0) return;
+            // A moving partner shares the impulse (equal masses); walls take none.
+            const double share = w.moving[j] ? 0.5 : 1.0;
+            dv[i] -= (share * (1.0 + e) * approach) * n;
+        });
+    }
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (!w.moving[i]) continue;
+        q.velocity[i] += dv[i];
+        q.position[i] += dt * dv[i];
+    }
+}
+
 std::string failure_at(const State& s, std::size_t i, const std::string& what) {
     const auto& q = s.particles;
     std::ostringstream o;

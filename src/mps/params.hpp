@@ -21,7 +21,11 @@ struct KernelParams {
 };
 
 struct PressureParams {
-    double delta = 0.1;              ///< weight of the density term in Eq. 15 (0 < delta < 1)
+    double delta = 0.2;              ///< weight of the density term in Eq. 15 (0 < delta < 1)
+    /// Weight of the velocity-divergence term of Eq. 15 (1 as printed). With 1 the dam break
+    /// blows up at the wall under the surge front (measured at l0 = a/10 and a/20); 0.5 is
+    /// stable there and keeps the divergence correction.
+    double divergence_weight = 0.5;
     double surface_threshold = 0.97; ///< free surface when n* < threshold n0
     bool clamp_negative = true;      ///< negative pressures set to 0 after the solve
     /// Relative diagonal shift that keeps the matrix definite without a free surface (a
@@ -62,6 +66,14 @@ struct TimeStepParams {
     double dt_min_s = 1e-12;               ///< a smaller step is a numerical failure
 };
 
+/// Koshizuka's collision model: approaching particles closer than distance_factor l0 exchange
+/// their normal relative velocity (restitution coefficient), which keeps fluid out of walls.
+struct CollisionParams {
+    bool enabled = true;
+    double distance_factor = 0.5;
+    double restitution = 0.2;
+};
+
 struct CheckParams {
     double collapse_factor = 4.0;  ///< n_i > factor n0 means the particles collapsed
 };
@@ -73,6 +85,7 @@ struct Params {
     HeatParams heat;
     SurfaceTensionParams surface_tension;
     TimeStepParams time_step;
+    CollisionParams collision;
     CheckParams checks;
     Domain domain;
     Vec2 gravity_m_s2{0.0, -9.81};

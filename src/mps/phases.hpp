@@ -13,6 +13,7 @@ void apply_explicit_forces(State& s, const Params& p, Workspace& w, double dt);
 void solve_viscosity(State& s, const Params& p, Workspace& w, double dt, StepReport& r);
 void solve_pressure(State& s, const Params& p, Workspace& w, double dt, StepReport& r);
 void correct_velocity(State& s, const Params& p, Workspace& w, double dt);
+void resolve_collisions(State& s, const Params& p, const Workspace& w, double dt);
 void solve_heat(State& s, const Params& p, Workspace& w, double dt, StepReport& r);
 void check_state(const State& s, const Params& p, const Workspace& w, double dt);
 

@@ -58,7 +58,7 @@ void assemble(const State& s, const Params& p, Workspace& w, double dt) {
         row.emit(w.matrix, ri, diag * (1.0 + p.pressure.regularisation));
         const double rho = w.density[i];
         const auto k = static_cast<std::size_t>(ri);
-        w.rhs[k] = -rho / dt * divergence_at(s, p, w, i) +
+        w.rhs[k] = -p.pressure.divergence_weight * rho / dt * divergence_at(s, p, w, i) +
                    delta * rho / (dt * dt) * (q.number_density[i] - n0) / n0;
         w.solution[k] = q.pressure[i];
     }

@@ -1,7 +1,8 @@
 #pragma once
 #pragma once
 // Semi-implicit pressure (method paper Eq. 15; Tanaka & Masunaga 2010, mixed source term):
-//   <lap P>_i = rho / dt <div u*>_i - delta rho / dt^2 (n*_i - n0) / n0.
+//   <lap P>_i = c rho / dt <div u*>_i - delta rho / dt^2 (n*_i - n0) / n0,
+// with c = PressureParams::divergence_weight (1 in the paper).
 // The converted Eq. 15 prints "+ delta"; the density term must push compressed particles
 // (n* > n0) apart, so it enters with the sign of Koshizuka's original source term.
 // Particles with n* < beta n0 are on the free surface (P = 0, Dirichlet); dummy particles

@@ -119,6 +119,7 @@ StepReport step(State& s, const Params& p, Workspace& w) {
         predict_positions(s, w, dt);
         detail::solve_pressure(s, p, w, dt, r);
         detail::correct_velocity(s, p, w, dt);
+        if (p.collision.enabled) detail::resolve_collisions(s, p, w, dt);
     }
     if (p.heat.enabled) detail::solve_heat(s, p, w, dt, r);
     detail::check_state(s, p, w, dt);

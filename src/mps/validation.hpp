@@ -1,0 +1,60 @@
+#pragma once
+// Verification cases of the MPS solver against analytic solutions and experiments
+// (reference data: shared/notes/validation-data.md, Sec. 4). Each case runs the full solver
+// and returns its metric, error, tolerance and raw series for independent checking.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "mps/solver.hpp"
+
+namespace roadfuse::mps {
+
+/// ci: seconds per case (coarse, loose tolerances that still catch wrong physics);
+/// default: the tolerances of the specification; fine: a finer lattice.
+enum class Fidelity { Ci, Default, Fine };
+
+struct CaseOptions {
+    Fidelity fidelity = Fidelity::Default;
+    double stefan_number = 1.0;
+};
+
+/// A raw series written as CSV (columns in SI units, names carry the unit).
+struct Series {
+    std::string file;
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+};
+
+struct CaseResult {
+    std::string name;
+    std::string metric;
+    double error = 0.0;
+    double tolerance = 0.0;
+    bool passed = false;
+    std::size_t particles = 0;
+    long steps = 0;
+    double wall_s = 0.0;
+    std::string detail;  ///< the measured and expected values in words
+    Series series;
+};
+
+/// The case names in their order: hydrostatic poiseuille poiseuille-carreau dambreak droplet
+/// stefan conduction.
+std::vector<std::string> case_names();
+
+/// Runs one case; throws InputError for an unknown name and NumericalError when the solver
+/// fails.
+CaseResult run_case(const std::string& name, const CaseOptions& options);
+
+/// The series as CSV text (header row, then full-precision numbers).
+std::string series_csv(const Series& s);
+
+/// The dam-break scene (also the benchmark scene): a water column a wide and 2a high at the
+/// left of a tank 5a long, `columns` particles across the column; fills `p`.
+State dambreak_scene(int columns, double a, Params& p);
+
+Fidelity parse_fidelity(const std::string& text);
+const char* fidelity_name(Fidelity f);
+
+}  // namespace roadfuse::mps

@@ -1,0 +1,183 @@
+// Validation: dam break against Martin & Moyce (1952) and a square droplet relaxing to a
+// circle under surface tension (Eq. 19).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "mps/surface_tension.hpp"
+#include "mps/validation_common.hpp"
+
+namespace roadfuse::mps::validation {
+namespace {
+
+// Martin & Moyce (1952), column 2a high, a wide: Z = z/a against T = t sqrt(2 g / a).
+constexpr std::array<double, 15> kMartinMoyceT{0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20,
+                                               2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
+constexpr std::array<double, 15> kMartinMoyceZ{1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56,
+                                               2.78, 3.00, 3.22, 3.44, 3.67, 3.89, 4.11};
+
+double interpolate(const std::vector<std::vector<double>>& rows, double t) {
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+        if (rows[k][0] >= t) {
+            const double f = (t - rows[k - 1][0]) / (rows[k][0] - rows[k - 1][0]);
+            return rows[k - 1][1] + f * (rows[k][1] - rows[k - 1][1]);
+        }
+    }
+    return rows.empty() ? 0.0 : rows.back()[1];
+}
+
+}  // namespace
+
+}  // namespace roadfuse::mps::validation
+
+namespace roadfuse::mps {
+
+State dambreak_scene(int columns, double a, Params& p) {
+    const double l0 = a / columns;
+    p.kernel.spacing_m = l0;
+    p.gravity_m_s2 = {0.0, -9.81};
+    p.materials = {newtonian_fluid(1000.0, 1e-3)};
+    p.domain = {{-6 * l0, -6 * l0}, {5.0 * a + 6 * l0, 4.0 * a}, 0.0};
+    p.time_step.dt_max_s = 1e-3;
+    State s;
+    ParticleInit wall;
+    wall.kind = Kind::Wall;
+    add_box_walls(s.particles, {0, 0}, {5.0 * a, 2.5 * a}, l0, BoxWalls{}, wall);
+    add_rectangle(s.particles, {0, 0}, {a, 2.0 * a}, l0, ParticleInit{});
+    initialise(s, p);
+    return s;
+}
+
+}  // namespace roadfuse::mps
+
+namespace roadfuse::mps::validation {
+
+CaseResult dambreak(const CaseOptions& o) {
+    const Stopwatch clock;
+    const double a = 0.05;
+    const double g = 9.81;
+    Params p;
+    State s = dambreak_scene(by_fidelity(o.fidelity, 10, 20, 30), a, p);
+    Workspace w = make_workspace(p);
+    const double l0 = p.kernel.spacing_m;
+    const double t_scale = std::sqrt(2.0 * g / a);
+    const double t_end = 3.05 / t_scale;
+    CaseResult r;
+    r.series = {"dambreak_front.csv", {"T", "Z"}, {{0.0, 1.0}}};
+    const long steps = run_until(s, p, w, t_end, [&](const State& st, const Workspace& ws) {
+        const auto& q = st.particles;
+        double front = 0.0;
+        for (std::size_t i = 0; i < q.size(); ++i)  // ignore isolated splash particles
+            if (q.kind[i] == Kind::Fluid && q.number_density[i] > 0.5 * ws.reference.density.n0)
+                front = std::max(front, q.position[i].x);
+        r.series.rows.push_back({st.time_s * t_scale, (front + 0.5 * l0) / a});
+    });
+    r.name = "dambreak";
+    r.metric = "surge front Z(T), max relative error for T <= 3";
+    double worst = 0.0, worst_t = 0.0;
+    for (std::size_t k = 0; k < kMartinMoyceT.size(); ++k) {
+        if (kMartinMoyceT[k] > 3.0) break;
+        const double z = interpolate(r.series.rows, kMartinMoyceT[k]);
+        const double e = std::abs(z - kMartinMoyceZ[k]) / kMartinMoyceZ[k];
+        if (e > worst) {
+            worst = e;
+            worst_t = kMartinMoyceT[k];
+        }
+    }
+    r.error = worst;
+    r.tolerance = by_fidelity(o.fidelity, 0.15, 0.08, 0.08);
+    std::ostringstream d;
+    d << "largest deviation at T = " << worst_t << ": Z = " << interpolate(r.series.rows, worst_t);
+    r.detail = d.str();
+    finish(r, s, steps, clock);
+    return r;
+}
+
+namespace {
+
+struct DropletMeasure {
+    double radius = 0.0;    ///< mean surface-particle distance from the centroid + l0/2
+    double rms = 0.0;       ///< rms deviation of that distance from R = L / sqrt(pi)
+    double pressure = 0.0;  ///< mean mechanical pressure within R/2 of the centroid
+};
+
+DropletMeasure measure_droplet(const State& s, const Params& p, const Workspace& w, double r_exact) {
+    const auto& q = s.particles;
+    const double l0 = p.kernel.spacing_m;
+    Vec2 c;
+    for (const Vec2 x : q.position) c += x;
+    c *= 1.0 / static_cast<double>(q.size());
+    const std::vector<double> virial = surface_tension_virial_pressure(s, p, w);
+    DropletMeasure m;
+    double n_s = 0, n_in = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        const double d = norm(q.position[i] - c);
+        if (q.surface[i]) {
+            m.radius += d + 0.5 * l0;
+            m.rms += (d + 0.5 * l0 - r_exact) * (d + 0.5 * l0 - r_exact);
+            n_s += 1;
+        } else if (d < 0.5 * r_exact) {
+            m.pressure += q.pressure[i] + virial[i];
+            n_in += 1;
+        }
+    }
+    m.radius /= std::max(n_s, 1.0);
+    m.rms = std::sqrt(m.rms / std::max(n_s, 1.0)) / r_exact;
+    m.pressure /= std::max(n_in, 1.0);
+    return m;
+}
+
+}  // namespace
+
+CaseResult droplet(const CaseOptions& o) {
+    const Stopwatch clock;
+    const int n = by_fidelity(o.fidelity, 14, 24, 36);
+    const double side = 1e-3, sigma = 0.07, rho = 1000.0, mu = 0.1;
+    const double l0 = side / n;
+    Params p;
+    p.kernel.spacing_m = l0;
+    p.gravity_m_s2 = {0.0, 0.0};
+    p.materials = {newtonian_fluid(rho, mu, sigma)};
+    p.surface_tension.enabled = true;
+    p.pressure.clamp_negative = false;
+    p.domain = {{-side, -side}, {2.0 * side, 2.0 * side}, 0.0};
+    State s;
+    add_rectangle(s.particles, {0, 0}, {side, side}, l0, ParticleInit{});
+    initialise(s, p);
+    Workspace w = make_workspace(p);
+    const double r_exact = side / std::sqrt(M_PI);
+    const double dp_exact = sigma / r_exact;
+    const double t_end = by_fidelity(o.fidelity, 6e-3, 1e-2, 1.2e-2);
+    CaseResult r;
+    r.series = {"droplet.csv", {"t_s", "radius_m", "dp_pa"}, {}};
+    double rms_sum = 0, dp_sum = 0, samples = 0;
+    const long steps = run_until(s, p, w, t_end, [&](const State& st, const Workspace& ws) {
+        if (st.step % 10 != 0 && st.time_s < t_end * (1.0 - 1e-12)) return;
+        const DropletMeasure m = measure_droplet(st, p, ws, r_exact);
+        r.series.rows.push_back({st.time_s, m.radius, m.pressure});
+        if (st.time_s >= 0.6 * t_end) {
+            rms_sum += m.rms;
+            dp_sum += m.pressure;
+            samples += 1;
+        }
+    });
+    const double rms = rms_sum / samples, dp = dp_sum / samples;
+    const double dp_error = std::abs(dp - dp_exact) / dp_exact;
+    r.name = "droplet";
+    r.metric = "max(radius rms deviation / 3%, pressure-jump error / 10%) x tolerance";
+    // Two criteria (radius within 3 %, pressure jump within 10 %) folded into one ratio.
+    const double rt = by_fidelity(o.fidelity, 0.05, 0.03, 0.03);
+    const double pt = by_fidelity(o.fidelity, 0.2, 0.1, 0.1);
+    r.tolerance = 1.0;
+    r.error = std::max(rms / rt, dp_error / pt);
+    std::ostringstream d;
+    d << "radius rms deviation " << 100 * rms << " % (tolerance " << 100 * rt << " %), dp = " << dp
+      << " Pa vs sigma/R = " << dp_exact << " Pa (" << 100 * dp_error << " %, tolerance "
+      << 100 * pt << " %)";
+    r.detail = d.str();
+    finish(r, s, steps, clock);
+    return r;
+}
+
+}  // namespace roadfuse::mps::validation

@@ -1,0 +1,74 @@
+// End-to-end: `roadfuse validate` runs every case at ci fidelity within its tolerance, writes
+// the raw series and refuses bad options.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli/run_cli.hpp"
+
+namespace roadfuse::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ValidateCase : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ValidateCase, PassesAtCiFidelityAndWritesItsSeries) {
+    const std::string name = GetParam();
+    const fs::path dir = fs::temp_directory_path() / ("roadfuse-validate-" + name + "-" +
+                                                      std::to_string(::getpid()));
+    const CliResult r = run_cli("validate " + name + " --fidelity ci --json --out " + dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j.at("cases").size(), 1u);
+    const auto& c = j["cases"][0];
+    EXPECT_EQ(c.at("name"), name);
+    EXPECT_TRUE(c.at("passed").get<bool>());
+    EXPECT_LE(c.at("error").get<double>(), c.at("tolerance").get<double>());
+    EXPECT_GT(c.at("particles").get<int>(), 100);
+    EXPECT_GT(c.at("steps").get<int>(), 10);
+    const fs::path csv = c.at("csv").get<std::string>();
+    ASSERT_TRUE(fs::exists(csv));
+    const std::string text = read_text(csv);
+    EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 5);
+    fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, ValidateCase,
+                         ::testing::Values("hydrostatic", "poiseuille", "poiseuille-carreau",
+                                           "dambreak", "droplet", "stefan", "conduction"),
+                         [](const auto& info) {
+                             std::string s = info.param;
+                             for (char& ch : s)
+                                 if (ch == '-') ch = '_';
+                             return s;
+                         });
+
+TEST(Validate, CsvHeadersFollowTheSpecification) {
+    const fs::path dir = fs::temp_directory_path() / ("roadfuse-validate-h-" + std::to_string(::getpid()));
+    const CliResult r = run_cli("validate conduction --fidelity ci --out " + dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("conduction"), std::string::npos);
+    EXPECT_NE(r.out.find("pass"), std::string::npos);
+    const std::string text = read_text(dir / "conduction.csv");
+    EXPECT_EQ(text.substr(0, text.find('\n')), "x_m,T_c,T_exact_c");
+    fs::remove_all(dir);
+}
+
+TEST(Validate, RefusesUnknownCaseAndFidelity) {
+    const CliResult a = run_cli("validate nosuchcase --fidelity ci");
+    EXPECT_EQ(a.exit_code, 2);
+    EXPECT_NE(a.err.find("unknown validation case 'nosuchcase'"), std::string::npos) << a.err;
+    EXPECT_NE(a.err.find("hydrostatic"), std::string::npos);
+    const CliResult b = run_cli("validate conduction --fidelity sloppy");
+    EXPECT_EQ(b.exit_code, 2);
+    EXPECT_NE(b.err.find("--fidelity"), std::string::npos) << b.err;
+    const CliResult c = run_cli("validate stefan --fidelity ci --stefan-number -1");
+    EXPECT_EQ(c.exit_code, 2);
+    EXPECT_NE(c.err.find("--stefan-number"), std::string::npos) << c.err;
+}
+
+}  // namespace
+}  // namespace roadfuse::test
