@@ -248,6 +248,7 @@ void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>&
             const long db = static_cast<long>(nb.seq) - static_cast<long>(pb.seq);
             if (na.road != pa.road || nb.road != pb.road || da < 0 || da > 2 || db < -2 || db > 2)
                 break;
+            if (na.road == nb.road && na.seq >= pb.seq) break;  // the next pass of a zigzag
             ++j;
         }
         double overlap = 0, spacing = 0, area[2] = {0, 0}, speed[2] = {0, 0}, width[2] = {0, 0};

@@ -339,6 +339,12 @@ void Reader::set_position(const Words& w) {
 
 void Reader::motion(int code, const Words& w, long line_no) {
     ++stats_.moves;
+    std::uint32_t axes_mask = 0;
+    for (char c : {'X', 'Y', 'Z', 'E', 'F', 'I', 'J', 'R'}) axes_mask |= 1u << (c - 'A');
+    if ((w.has & ~w.valued) & axes_mask) {  // "G1 X10 Y": a truncated or damaged line
+        warn(line_no, "axis letter without a value; move skipped");
+        return;
+    }
     if (w.num('F')) {
         const double f = w['F'] * unit_mm_ / 60.0;
         if (!(f > 0)) error(line_no, 'F', std::to_string(w['F']), "feed rate must be positive");

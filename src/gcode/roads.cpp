@@ -148,8 +148,11 @@ void RoadBuilder::on_comment(std::string_view t, long line) {
         // the layer's z comes from its moves; meshes and times are not needed
     } else {
         settings_.comment(t);
-        if (out_.slicer.family != settings_.info().family) out_.slicer = settings_.info();
-        if (!out_.slicer.volumetric_e && settings_.info().volumetric_e) out_.slicer = settings_.info();
+        const auto& info = settings_.info();
+        if (out_.slicer.family != info.family || out_.slicer.volumetric_e != info.volumetric_e) {
+            out_.slicer.family = info.family;
+            out_.slicer.volumetric_e = info.volumetric_e;
+        }
     }
 }
 
@@ -191,7 +194,7 @@ void RoadBuilder::ensure_layer(const Move& m) {
     // A z change by travel starts a layer even in tagged files (a file appended to another).
     if (!start && std::fabs(m.z0 - last_z_) > kZStep && z_moved_) start = true;
     if (!start && !any_tag_) {
-        const auto& s = out_.slicer.settings;
+        const auto& s = settings_.info().settings;
         if (s.layer_height_m && z - layer_min_z_ > 0.99 * *s.layer_height_m + kZStep) start = true;
     }
     if (start) {

@@ -1,0 +1,107 @@
+// Adjacent road pairs on hand-written layers.
+#include <gtest/gtest.h>
+
+#include "snippet.hpp"
+
+namespace roadfuse::gcode::test {
+namespace {
+
+std::string line_at(double y, bool reverse) {
+    const std::string ys = std::to_string(y);
+    return reverse ? "G1 X10 Y" + ys + "\nG1 X0 Y" + ys + " E0.5\n"
+                   : "G1 X0 Y" + ys + "\nG1 X10 Y" + ys + " E0.5\n";
+}
+
+TEST(Pairs, TwoParallelRoads) {
+    const auto a = analyze_text(";TYPE:WALL-OUTER\nM83\nG1 X0 Y0 F600\nG1 X10 Y0 E0.5\n"
+                                ";TYPE:WALL-INNER\nG1 X10 Y0.45\nG1 X0 Y0.45 E0.5\n",
+                                with_filament(1.75));
+    ASSERT_EQ(a.pairs.size(), 1u);
+    const Pair& p = a.pairs[0];
+    EXPECT_NEAR(p.spacing_m, 0.45e-3, 1e-9);
+    EXPECT_NEAR(p.overlap_m, 10e-3, 1e-9);
+    EXPECT_NEAR(p.delay_s, 1.045, 1e-6);  // 1 s of road, 0.045 s of travel
+    EXPECT_NEAR(p.area_m2[0] * 1e6, filament_area_mm2(1.75) * 0.05, 1e-6);
+    EXPECT_NEAR(p.area_m2[1], p.area_m2[0], 1e-12);
+    EXPECT_NEAR(p.speed_m_s[1], 0.01, 1e-9);
+    EXPECT_EQ(a.features[p.features[0]].name, "WALL-OUTER");
+    EXPECT_EQ(a.features[p.features[1]].name, "WALL-INNER");
+    EXPECT_EQ(p.lines[0], 4);
+    EXPECT_EQ(p.lines[1], 7);
+    EXPECT_NEAR(p.layer_height_m, 0.0, 1e-12);  // printed at z = 0
+}
+
+TEST(Pairs, OnlyNeighboursPairNotRoadsBeyondThem) {
+    const auto a = analyze_text("M83\nG1 Z0.2 F600\n" + line_at(0, false) + line_at(0.35, true) +
+                                    line_at(0.7, false),
+                                with_filament(1.75));
+    ASSERT_EQ(a.pairs.size(), 2u);
+    for (const auto& p : a.pairs) EXPECT_NEAR(p.spacing_m, 0.35e-3, 1e-9);
+}
+
+TEST(Pairs, AngleOverlapAndSpacingLimits) {
+    auto two = [](const std::string& second, const Options& o = with_filament(1.75)) {
+        return analyze_text("M83\nG1 X0 Y0 F600\nG1 X10 Y0 E0.5\n" + second, o).pairs.size();
+    };
+    EXPECT_EQ(two("G1 X5 Y-5\nG1 X5 Y5 E0.5\n"), 0u);                  // perpendicular
+    EXPECT_EQ(two("G1 X0 Y0.4\nG1 X10 Y3.08 E0.5\n"), 0u);             // 15 deg
+    EXPECT_EQ(two("G1 X0 Y0.4\nG1 X10 Y0.75 E0.5\n"), 1u);             // 2 deg
+    EXPECT_EQ(two("G1 X9.7 Y0.4\nG1 X20 Y0.4 E0.5\n"), 0u);            // 0.3 mm overlap
+    EXPECT_EQ(two("G1 X0 Y0.9\nG1 X10 Y0.9 E0.5\n"), 0u);              // beyond 2 nozzles
+    Options wide = with_filament(1.75);
+    wide.max_spacing_m = 1.0e-3;
+    EXPECT_EQ(two("G1 X0 Y0.9\nG1 X10 Y0.9 E0.5\n", wide), 1u);
+    Options steep = with_filament(1.75);
+    steep.angle_tolerance_rad = 20 * std::numbers::pi / 180;
+    EXPECT_EQ(two("G1 X0 Y0.4\nG1 X10 Y3.08 E0.5\n", steep), 1u);
+}
+
+TEST(Pairs, ZigzagInfillPairsWithinOneRoad) {
+    const auto a = analyze_text("M83\nG1 X0 Y0 F600\nG1 X10 E0.5\nG1 Y0.4 E0.02\nG1 X0 E0.5\n"
+                                "G1 Y0.8 E0.02\nG1 X10 E0.5\n",
+                                with_filament(1.75));
+    ASSERT_EQ(a.roads.size(), 1u);
+    ASSERT_EQ(a.pairs.size(), 2u);
+    for (const auto& p : a.pairs) {
+        EXPECT_EQ(p.roads[0], p.roads[1]);
+        EXPECT_NEAR(p.spacing_m, 0.4e-3, 1e-9);
+        EXPECT_NEAR(p.delay_s, 1.04, 1e-6);  // 0.5 s + 0.04 s connector + 0.5 s
+    }
+}
+
+TEST(Pairs, ConcentricArcsAreOnePairNotOnePerChord) {
+    const auto a = analyze_text("M83\nG1 X10 Y0 F600\nG3 X-10 Y0 I-10 J0 E2\n"
+                                "G1 X-10.4 Y0\nG2 X10.4 Y0 I10.4 J0 E2\n",
+                                with_filament(1.75));
+    ASSERT_EQ(a.roads.size(), 2u);
+    EXPECT_GT(a.segments.size(), 100u);
+    ASSERT_EQ(a.pairs.size(), 1u);
+    EXPECT_NEAR(a.pairs[0].spacing_m, 0.4e-3, 5e-6);
+    EXPECT_NEAR(a.pairs[0].overlap_m, std::numbers::pi * 10.2e-3, 0.3e-3);
+}
+
+TEST(Pairs, LayerRange) {
+    std::string g = "M83\nG1 F600\n";
+    for (int l = 0; l < 3; ++l)
+        g += ";LAYER_CHANGE\nG1 Z" + std::to_string(0.2 * (l + 1)) + "\n" + line_at(0, false) +
+             line_at(0.4, true);
+    Options o = with_filament(1.75);
+    EXPECT_EQ(analyze_text(g, o).pairs.size(), 3u);
+    o.first_layer = o.last_layer = 1;
+    const auto a = analyze_text(g, o);
+    ASSERT_EQ(a.pairs.size(), 1u);
+    EXPECT_EQ(a.pairs[0].layer, 1);
+    EXPECT_NEAR(a.pairs[0].z_m, 0.4e-3, 1e-9);
+    EXPECT_NEAR(a.pairs[0].layer_height_m, 0.2e-3, 1e-9);
+}
+
+TEST(Pairs, ManyRoadsScaleThroughTheGrid) {
+    // 2000 parallel roads: 1999 pairs, found without comparing every road with every other.
+    std::string g = "M83\nG1 F6000\n";
+    for (int i = 0; i < 2000; ++i) g += line_at(0.4 * i, i % 2 == 1);
+    const auto a = analyze_text(g, with_filament(1.75));
+    EXPECT_EQ(a.pairs.size(), 1999u);
+}
+
+}  // namespace
+}  // namespace roadfuse::gcode::test
