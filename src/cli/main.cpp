@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     cli::Runner run;
     cli::add_calibrate(app, run);
     cli::add_materials(app, run);
+    cli::add_validate(app, run);
     cli::add_clog(app, run);
     cli::add_compare(app, run);
     cli::add_recommend(app, run);
