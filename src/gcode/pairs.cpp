@@ -16,7 +16,7 @@
 namespace roadfuse::gcode {
 namespace {
 
-constexpr double kMergeDeviation = 5e-6;  ///< m
+constexpr double kMergeDeviation = 2e-6;  ///< m
 constexpr std::size_t kMaxPieceVertices = 64;
 
 struct Piece {
@@ -240,15 +240,23 @@ void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>&
     });
     std::size_t i = 0;
     while (i < pps.size()) {
+        // A run: the same two roads, A's pieces in order (gaps of one piece allowed) and B's
+        // pieces near those paired with A's previous piece, in either direction.
         std::size_t j = i + 1;
+        long a_seq = pieces[pps[i].a].seq;
+        long glo = pieces[pps[i].b].seq, ghi = glo, plo = glo, phi = glo;
         while (j < pps.size()) {
             const auto& pa = pieces[pps[j - 1].a]; const auto& pb = pieces[pps[j - 1].b];
             const auto& na = pieces[pps[j].a]; const auto& nb = pieces[pps[j].b];
-            const long da = static_cast<long>(na.seq) - static_cast<long>(pa.seq);
-            const long db = static_cast<long>(nb.seq) - static_cast<long>(pb.seq);
-            if (na.road != pa.road || nb.road != pb.road || da < 0 || da > 2 || db < -2 || db > 2)
-                break;
+            const long da = static_cast<long>(na.seq) - a_seq, bs = nb.seq;
+            if (na.road != pa.road || nb.road != pb.road || da < 0 || da > 2) break;
+            if (bs < std::min(plo, glo) - 2 || bs > std::max(phi, ghi) + 2) break;
             if (na.road == nb.road && na.seq >= pb.seq) break;  // the next pass of a zigzag
+            if (da > 0) {
+                plo = glo, phi = ghi, glo = ghi = bs, a_seq = na.seq;
+            } else {
+                glo = std::min(glo, bs), ghi = std::max(ghi, bs);
+            }
             ++j;
         }
         double overlap = 0, spacing = 0, area[2] = {0, 0}, speed[2] = {0, 0}, width[2] = {0, 0};

@@ -44,7 +44,7 @@ TEST(Pairs, AngleOverlapAndSpacingLimits) {
         return analyze_text("M83\nG1 X0 Y0 F600\nG1 X10 Y0 E0.5\n" + second, o).pairs.size();
     };
     EXPECT_EQ(two("G1 X5 Y-5\nG1 X5 Y5 E0.5\n"), 0u);                  // perpendicular
-    EXPECT_EQ(two("G1 X0 Y0.4\nG1 X10 Y3.08 E0.5\n"), 0u);             // 15 deg
+    EXPECT_EQ(two("G1 X0 Y-0.94\nG1 X10 Y1.74 E0.5\n"), 0u);           // 15 deg
     EXPECT_EQ(two("G1 X0 Y0.4\nG1 X10 Y0.75 E0.5\n"), 1u);             // 2 deg
     EXPECT_EQ(two("G1 X9.7 Y0.4\nG1 X20 Y0.4 E0.5\n"), 0u);            // 0.3 mm overlap
     EXPECT_EQ(two("G1 X0 Y0.9\nG1 X10 Y0.9 E0.5\n"), 0u);              // beyond 2 nozzles
@@ -53,7 +53,7 @@ TEST(Pairs, AngleOverlapAndSpacingLimits) {
     EXPECT_EQ(two("G1 X0 Y0.9\nG1 X10 Y0.9 E0.5\n", wide), 1u);
     Options steep = with_filament(1.75);
     steep.angle_tolerance_rad = 20 * std::numbers::pi / 180;
-    EXPECT_EQ(two("G1 X0 Y0.4\nG1 X10 Y3.08 E0.5\n", steep), 1u);
+    EXPECT_EQ(two("G1 X0 Y-0.94\nG1 X10 Y1.74 E0.5\n", steep), 1u);
 }
 
 TEST(Pairs, ZigzagInfillPairsWithinOneRoad) {
@@ -77,7 +77,9 @@ TEST(Pairs, ConcentricArcsAreOnePairNotOnePerChord) {
     EXPECT_GT(a.segments.size(), 100u);
     ASSERT_EQ(a.pairs.size(), 1u);
     EXPECT_NEAR(a.pairs[0].spacing_m, 0.4e-3, 5e-6);
-    EXPECT_NEAR(a.pairs[0].overlap_m, std::numbers::pi * 10.2e-3, 0.3e-3);
+    // measured along the longer of each two pieces: between the two half-circle lengths
+    EXPECT_GT(a.pairs[0].overlap_m, std::numbers::pi * 10.0e-3 * 0.99);
+    EXPECT_LT(a.pairs[0].overlap_m, std::numbers::pi * 10.4e-3 * 1.01);
 }
 
 TEST(Pairs, LayerRange) {

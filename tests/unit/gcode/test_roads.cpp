@@ -64,7 +64,9 @@ TEST(Roads, ArcsAreSplitWithinOneMicrometre) {
         const bool ccw_quarter = std::string(arc).starts_with("G3 X0");
         const bool full = std::string(arc).starts_with("G3 X10");
         const double want = (full ? 2.0 : ccw_quarter ? 0.5 : 1.5) * std::numbers::pi * 0.010;
-        EXPECT_NEAR(len, want, 1e-7) << arc;
+        // chords are shorter than the arc by about e / (3 r) relative (e = 1 um, r = 10 mm)
+        EXPECT_LT(len, want) << arc;
+        EXPECT_GT(len, want * (1 - 1.2 * 1e-6 / (3 * 0.010))) << arc;
         EXPECT_LE(worst, 1.0e-6 * 1.001) << arc;
         EXPECT_GT(a.segments.size(), 10u);
         // every chord carries the arc's area (1 mm of filament over the arc length)
