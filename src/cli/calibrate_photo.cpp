@@ -14,6 +14,8 @@
 #include "core/error.hpp"
 #include "core/json_output.hpp"
 #include "core/parse.hpp"
+#include "geometry/gap.hpp"
+#include "geometry/types.hpp"
 #include "imaging/image.hpp"
 #include "imaging/overlay.hpp"
 #include "imaging/scale_bar.hpp"
@@ -38,6 +40,7 @@ struct PhotoResult {
     std::optional<imaging::ScaleBar> bar;
     imaging::PixelSize scale;
     int roads_printed = 1;
+    std::optional<double> spacing_mm;  ///< of a fused pair, when given
     std::vector<std::string> warnings;
     double mm_per_px() const { return scale.um_per_px * 1e-3; }
     double total_area_mm2() const {
@@ -107,6 +110,8 @@ PhotoResult measure_photo(const std::string& path, const PhotoSettings& s) {
     r.warnings.insert(r.warnings.end(), r.seg.warnings.begin(), r.seg.warnings.end());
     const int found = static_cast<int>(r.seg.roads.size());
     r.roads_printed = s.roads > 0 ? s.roads : found;
+    r.spacing_mm = s.spacing_mm;
+    if (s.spacing_mm) checked_positive(*s.spacing_mm, "--spacing");
     if (s.roads > found)
         r.warnings.push_back(std::to_string(found) + " separate object(s) for --roads " +
                              std::to_string(s.roads) +
@@ -163,6 +168,47 @@ std::pair<int, int> extent_px(const imaging::Segmentation& seg) {
     return {x1 - x0, y1 - y0};
 }
 
+// The photo's material in metres, x right from the roads' left edge, y up from the bed line.
+geometry::Ring ring_m(const std::vector<imaging::PixelPoint>& pts, const MmFrame& f, bool ccw) {
+    geometry::Ring r;
+    for (const auto& p : pts) r.push_back({(p.x - f.x0_px) * f.mm_per_px * 1e-3, (f.y0_px - p.y) * f.mm_per_px * 1e-3});
+    if ((geometry::signed_area(r) > 0) != ccw) std::reverse(r.begin(), r.end());
+    return r;
+}
+
+/// Gap metrics of a two-road section, by the geometry module's code for simulations too.
+/// Centres: the two roads' centroids, or for one fused object its quarter points (or the
+/// middle +- half --spacing).
+std::optional<geometry::GapMetrics> joint_metrics(const PhotoResult& r) {
+    const auto& spacing_mm = r.spacing_mm;
+    if (r.roads_printed != 2 || r.seg.roads.empty() || r.seg.roads.size() > 2) return std::nullopt;
+    const MmFrame f = frame_of(r);
+    geometry::Region material;
+    double top_px = 1e30;
+    for (const auto& road : r.seg.roads) {
+        geometry::PolygonWithHoles p{ring_m(road.outline, f, true), {}};
+        for (const auto& v : road.voids) p.holes.push_back(ring_m(v, f, false));
+        material.push_back(p);
+        top_px = std::min(top_px, static_cast<double>(road.box.y0));
+    }
+    const double m_per_px = f.mm_per_px * 1e-3;
+    geometry::PairFrame frame{};
+    if (r.seg.roads.size() == 2) {
+        frame.first_centre_x = (r.seg.roads[0].centroid.x - f.x0_px) * m_per_px;
+        frame.second_centre_x = (r.seg.roads[1].centroid.x - f.x0_px) * m_per_px;
+    } else {
+        const double w = r.seg.roads[0].width_px() * m_per_px;
+        const double half = spacing_mm ? 0.5 * *spacing_mm * 1e-3 : 0.25 * w;
+        frame.first_centre_x = 0.5 * w - half;
+        frame.second_centre_x = 0.5 * w + half;
+    }
+    frame.substrate_y = 0.0;
+    frame.layer_top_y = (f.y0_px - top_px) * m_per_px;
+    geometry::GapTolerances tol;
+    tol.particle_spacing_m = m_per_px;  // one pixel: the resolution of a photo outline
+    return geometry::measure_gap(material, frame, tol);
+}
+
 calibration::Measurement to_measurement(const PhotoResult& r, double speed_mm_s, double nozzle_mm,
                                         std::optional<double> commanded_mm2) {
     calibration::Measurement m;
@@ -206,6 +252,7 @@ nlohmann::json photo_json(const PhotoResult& r, const calibration::Result* res,
                         {"warnings", r.warnings},
                         {"overlay", overlay.empty() ? nlohmann::json() : nlohmann::json(overlay)}};
     if (r.bar) j["scale_bar_px"] = r.bar->length_px;
+    if (const auto g = joint_metrics(r)) j["joint"] = geometry::gap_to_json(*g);
     if (res) {
         const auto& m = res->measurement;
         j["print_speed_mm_s"] = m.print_speed_m_s * 1e3;
@@ -229,6 +276,10 @@ std::vector<std::string> overlay_lines(const PhotoResult& r, const calibration::
                         num(road.height_px() * s, 3) + " mm  voids " +
                         num(road.void_area_px * s * s, 4) + " mm2");
     }
+    if (const auto g = joint_metrics(r))
+        lines.push_back("joint " + geometry::to_string(g->state) + ": neck " + num(g->neck_m * 1e3, 3) +
+                        " mm  gaps bottom " + num(g->bottom_gap_m * 1e3, 3) + " top " +
+                        num(g->top_gap_m * 1e3, 3) + " mm");
     if (res) {
         std::string l = "v_z " + num(res->ejection_speed_m_s * 1e3, 2) + " mm/s (Eq. 20)";
         if (res->flow_ratio) l += "  flow ratio " + num(*res->flow_ratio, 3);
@@ -264,6 +315,12 @@ void print_photo(const PhotoResult& r, const calibration::Result& res) {
                   << num(road.height_px() * s, 3) << " mm, voids "
                   << num(road.void_area_px * s * s, 4) << " mm^2\n";
     }
+    if (const auto g = joint_metrics(r))
+        std::cout << "joint          " << geometry::to_string(g->state) << ": neck "
+                  << num(g->neck_m * 1e3, 3) << " mm (bond ratio " << num(g->bond_ratio, 3)
+                  << "), bottom gap " << num(g->bottom_gap_m * 1e3, 3) << " mm, top gap "
+                  << num(g->top_gap_m * 1e3, 3) << " mm, void " << num(g->void_area_m2 * 1e6, 4)
+                  << " mm^2 (" << num(100 * g->void_fraction, 1) << " % of the joint band)\n";
     const auto& m = res.measurement;
     std::cout << "area per road  " << num(m.area_m2 * 1e6, 4) << " mm^2 (" << r.roads_printed
               << " road" << (r.roads_printed > 1 ? "s" : "") << ")\n"

@@ -102,6 +102,51 @@ TEST(CalibratePhotoCli, TwoRoadsAreListedAndTheAreaSplit) {
     EXPECT_LT(j["roads"][0]["centroid_mm"][0].get<double>(), j["roads"][1]["centroid_mm"][0].get<double>());
 }
 
+TEST(CalibratePhotoCli, SeparatedRoadsHaveASeparatedJoint) {
+    Photo p;
+    p.roads.push_back({130, 150, 200, 90});
+    p.roads.push_back({350, 152, 200, 90});
+    const fs::path img = scratch("two-sep.pgm");
+    p.write_pgm(img.string());
+    const auto r = run_cli("calibrate --photo " + img.string() + " --um-per-px 2 --speed 18 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.contains("joint")) << r.out;
+    EXPECT_EQ(j["joint"]["state"], "separated");
+    EXPECT_NEAR(j["joint"]["neck_mm"].get<double>(), 0.0, 1e-12);
+}
+
+TEST(CalibratePhotoCli, FusedPairJointByTheGeometryModule) {
+    // Stadiums 200 x 90 px at 2 um/px. At 100 px spacing the joint line crosses the flat
+    // part (fused); at 160 px it crosses the round ends, leaving 45 - sqrt(45^2 - 25^2)
+    // = 7.58 px (0.0152 mm) open at the bottom and the top.
+    for (const double spacing : {100.0, 160.0}) {
+        Photo p;
+        p.roads.push_back({240 - spacing / 2, 150, 200, 90});
+        p.roads.push_back({240 + spacing / 2, 150, 200, 90});
+        const fs::path img = scratch("fused.pgm");
+        p.write_pgm(img.string());
+        const auto r = run_cli("calibrate --photo " + img.string() +
+                               " --um-per-px 2 --speed 18 --roads 2 --spacing " +
+                               std::to_string(spacing * 0.002) + " --json");
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        EXPECT_EQ(j["roads"].size(), 1u);
+        EXPECT_EQ(j["road_count"], 2);
+        EXPECT_NEAR(j["area_per_road_mm2"].get<double>(), j["area_mm2"].get<double>() / 2, 1e-12);
+        ASSERT_TRUE(j.contains("joint")) << r.out;
+        const auto& g = j["joint"];
+        if (spacing == 100.0) {
+            EXPECT_EQ(g["state"], "fused");
+            EXPECT_NEAR(g["neck_mm"].get<double>(), 0.180, 2 * 0.002);
+        } else {
+            EXPECT_EQ(g["state"], "partial");
+            EXPECT_NEAR(g["bottom_gap_mm"].get<double>(), 0.01516, 2 * 0.002);
+            EXPECT_NEAR(g["top_gap_mm"].get<double>(), 0.01516, 2 * 0.002);
+        }
+    }
+}
+
 TEST(CalibratePhotoCli, WarnsWhenTheRoadTouchesTheBorder) {
     Photo p;
     p.roads.push_back({100, 150, 300, 100});
