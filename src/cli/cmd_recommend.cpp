@@ -225,7 +225,7 @@ void write_pictures(const RecommendOptions& o, const planning::RecommendInput& i
     const auto g = geometry::measure_gap(pair.material, pair.frame, in.tolerances);
     const auto fig = geometry::make_gap_figure(pair.material, pair.frame, g);
     if (!o.svg.empty()) write_file_atomic(o.svg, geometry::gap_svg(fig));
-    if (!o.png.empty()) planning::write_gap_png(fig, o.png);
+    if (!o.png.empty()) planning::write_gap_png(fig, o.png, 800.0);
 }
 
 int run_recommend(const RecommendOptions& o) {

@@ -43,11 +43,18 @@ std::string range_text(double lo, double hi) {
     return s.str();
 }
 
+// Where a bracket may be sought: [lo, hi], first step `step`.
+struct Range {
+    double lo;
+    double hi;
+    double step;
+};
+
 // Moves away from `from` in steps that double (up when the predicate holds there, else down)
 // until the predicate changes.
 template <class Pred>
-Bracket bracket(Memo& memo, Pred ok, double from, double step, double lo, double hi,
-                const char* what) {
+Bracket bracket(Memo& memo, Pred ok, double from, const Range& range, const char* what) {
+    const double lo = range.lo, hi = range.hi, step = range.step;
     if (ok(memo.at(from))) {
         double good = from;
         for (double d = step;; d *= 2.0) {
@@ -109,11 +116,11 @@ SpacingSearch search_spacings(const CrossSectionModel& model, const SearchOption
     auto joined = [](const GapMetrics& g) { return g.state != GapState::separated; };
     auto fused = [&](const GapMetrics& g) { return fully_fused(g, opt.void_tolerance); };
 
-    const Bracket bc = bracket(memo, joined, opt.start_m, step, lo, hi, "joint");
+    const Bracket bc = bracket(memo, joined, opt.start_m, {lo, hi, step}, "joint");
     const Bracket c = bisect(memo, joined, bc, opt.resolution_m);
     // Full fusion can only hold at or below the critical spacing: start the search there,
     // bounded above by the first separated spacing.
-    const Bracket bf = bracket(memo, fused, c.good, step, lo, c.bad, "full fusion");
+    const Bracket bf = bracket(memo, fused, c.good, {lo, c.bad, step}, "full fusion");
     const Bracket f = bisect(memo, fused, bf, opt.resolution_m);
     return {c.good, f.good, memo.all()};
 }

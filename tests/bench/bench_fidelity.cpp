@@ -1,0 +1,115 @@
+// Fidelity benchmark for the document's pair case E (nozzle height 0.179 mm, 0.1185 mm^2 per
+// road): per fidelity the particles, steps, wall time of the critical-spacing search, the
+// critical spacing and the void fraction at 0.70 mm. Only `geometric` runs in this build (the
+// MPS fidelities need the deposition scenes); their rows say so. --json prints an array.
+// A second table times the shared measuring code on particle clouds of the pair.
+#include <chrono>
+#include <cstring>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "geometry/boundary.hpp"
+#include "geometry/road_model.hpp"
+#include "planning/spacing_search.hpp"
+
+namespace {
+
+using namespace roadfuse;
+using Clock = std::chrono::steady_clock;
+
+const geometry::RoadSection kCaseE{0.179e-3, 0.1185e-6};
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+nlohmann::json geometric_row() {
+    const auto t0 = Clock::now();
+    const planning::CrossSectionModel m = [](double s) {
+        return geometry::evaluate_geometric(kCaseE, s);
+    };
+    const auto r = planning::search_spacings(m, {geometry::road_width_m(kCaseE)});
+    const double wall = seconds_since(t0);
+    const auto at070 = geometry::evaluate_geometric(kCaseE, 0.70e-3);
+    // The analytic state (no polygons) that the gap probability samples.
+    const int n = 100000;
+    int fused = 0;
+    const auto t1 = Clock::now();
+    for (int i = 0; i < n; ++i)
+        fused += geometry::geometric_state(kCaseE, (0.65 + 0.06 * i / n) * 1e-3) ==
+                 geometry::GapState::fused;
+    const double per_state_us = 1e6 * seconds_since(t1) / n;
+    return {{"fidelity", "geometric"},
+            {"particles", 0},
+            {"steps", 0},
+            {"evaluations", r.evaluations.size()},
+            {"wall_s", wall},
+            {"per_evaluation_ms", 1e3 * wall / r.evaluations.size()},
+            {"critical_spacing_mm", r.critical_spacing_m * 1e3},
+            {"full_fusion_spacing_mm", r.full_fusion_spacing_m * 1e3},
+            {"void_fraction_070", at070.void_fraction},
+            {"analytic_state_us", per_state_us},
+            {"analytic_fused_share", double(fused) / n}};
+}
+
+// Alpha-shape outline and gap metrics of a lattice cloud filling the pair at 0.70 mm.
+nlohmann::json measuring_row(double spacing) {
+    const auto pair = geometry::geometric_pair(kCaseE, 0.70e-3);
+    const auto b = geometry::bounding_box(pair.material);
+    std::vector<geometry::Point2> pts;
+    for (double x = b.x_min + 0.5 * spacing; x < b.x_max; x += spacing)
+        for (double y = b.y_min + 0.5 * spacing; y < b.y_max; y += spacing)
+            for (const auto& p : pair.material)
+                if (geometry::contains(p.outer, {x, y})) pts.push_back({x, y});
+    const auto t0 = Clock::now();
+    const auto outline = geometry::boundary_from_particles(pts, {spacing});
+    const double t_outline = seconds_since(t0);
+    geometry::GapTolerances tol;
+    tol.particle_spacing_m = spacing;
+    const auto t1 = Clock::now();
+    const auto g = geometry::measure_gap(outline, pair.frame, tol);
+    const double t_measure = seconds_since(t1);
+    return {{"particle_spacing_um", spacing * 1e6},
+            {"particles", pts.size()},
+            {"outline_ms", t_outline * 1e3},
+            {"measure_ms", t_measure * 1e3},
+            {"area_error", geometry::check_area(outline, pts.size(), spacing).relative_error},
+            {"state", geometry::to_string(g.state)},
+            {"void_fraction_070", g.void_fraction}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const bool json = argc > 1 && std::strcmp(argv[1], "--json") == 0;
+    nlohmann::json rows = nlohmann::json::array({geometric_row()});
+    for (const char* f : {"coarse", "standard", "fine", "reference"})
+        rows.push_back({{"fidelity", f}, {"available", false}});
+    if (json) {
+        std::cout << rows.dump(2) << "\n";
+        return 0;
+    }
+    const auto& g = rows[0];
+    std::printf("case E (h 0.179 mm, 0.1185 mm^2 per road)\n");
+    std::printf("%-10s %9s %6s %11s %8s %13s %13s %11s %11s\n", "fidelity", "particles",
+                "steps", "evaluations", "wall_s", "per_eval_ms", "critical_mm", "void_070",
+                "state_us");
+    std::printf("%-10s %9d %6d %11zu %8.4f %13.3f %13.4f %11.4f %11.3f\n", "geometric", 0, 0,
+                g["evaluations"].get<std::size_t>(), g["wall_s"].get<double>(),
+                g["per_evaluation_ms"].get<double>(), g["critical_spacing_mm"].get<double>(),
+                g["void_fraction_070"].get<double>(), g["analytic_state_us"].get<double>());
+    for (const char* f : {"coarse", "standard", "fine", "reference"})
+        std::printf("%-10s not available in this build (needs the MPS deposition scenes)\n", f);
+    std::printf("\nmeasuring code on particle clouds of the pair at 0.70 mm\n");
+    std::printf("%12s %9s %11s %11s %11s %10s %9s\n", "spacing_um", "particles", "outline_ms",
+                "measure_ms", "area_error", "state", "void_070");
+    for (double l : {30e-6, 15e-6, 7.5e-6}) {
+        const auto r = measuring_row(l);
+        std::printf("%12.1f %9zu %11.2f %11.2f %11.4f %10s %9.4f\n", l * 1e6,
+                    r["particles"].get<std::size_t>(), r["outline_ms"].get<double>(),
+                    r["measure_ms"].get<double>(), r["area_error"].get<double>(),
+                    r["state"].get<std::string>().c_str(), r["void_fraction_070"].get<double>());
+    }
+    return 0;
+}
