@@ -1,3 +1,4 @@
 roadfuse_add_module(clog
-  SOURCES nozzle.cpp crowding.cpp paper_cells.cpp
-  PUBLIC_DEPS roadfuse::core roadfuse::materials)
+  SOURCES nozzle.cpp crowding.cpp paper_cells.cpp flow_field.cpp rod_model.cpp contacts.cpp
+          tier_b.cpp
+  PUBLIC_DEPS roadfuse::core roadfuse::materials Eigen3::Eigen)

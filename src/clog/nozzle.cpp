@@ -54,8 +54,9 @@ int Profile::segment(double z) const {
     return static_cast<int>(it - v_.begin()) - 1;
 }
 
-// Inside the fillet of interior vertex k the slope ramps linearly from seg_slope_[k-1] to
-// seg_slope_[k] over [z_k - b, z_k + b]; the integral over the ramp equals the polyline's.
+// Inside the fillet of interior vertex k the slope follows a smoothstep from seg_slope_[k-1]
+// to seg_slope_[k] over [z_k - b, z_k + b] (slope and its derivative continuous, so the flow
+// velocity is continuous); the integral over the fillet equals the polyline's.
 double Profile::radius(double z) const {
     z = std::clamp(z, z_min(), z_max());
     const int s = segment(z);
@@ -65,7 +66,9 @@ double Profile::radius(double z) const {
         const double xi = z - (v_[k].z_m - b);
         if (b > 0.0 && xi >= 0.0 && xi <= 2.0 * b) {
             const double s0 = seg_slope_[k - 1], s1 = seg_slope_[k];
-            return v_[k].r_m - s0 * b + s0 * xi + (s1 - s0) * xi * xi / (4.0 * b);
+            const double tau = xi / (2.0 * b);
+            return v_[k].r_m - s0 * b + s0 * xi +
+                   (s1 - s0) * 2.0 * b * (tau * tau * tau - 0.5 * tau * tau * tau * tau);
         }
     }
     return poly_radius(v_, z);
@@ -79,7 +82,10 @@ double Profile::slope(double z) const {
         const double b = blend_[k];
         const double xi = z - (v_[k].z_m - b);
         if (b > 0.0 && xi >= 0.0 && xi <= 2.0 * b)
-            return seg_slope_[k - 1] + (seg_slope_[k] - seg_slope_[k - 1]) * xi / (2.0 * b);
+        {
+            const double tau = xi / (2.0 * b);
+            return seg_slope_[k - 1] + (seg_slope_[k] - seg_slope_[k - 1]) * tau * tau * (3.0 - 2.0 * tau);
+        }
     }
     return seg_slope_[s];
 }
@@ -92,7 +98,10 @@ double Profile::slope_derivative(double z) const {
         const double b = blend_[k];
         const double xi = z - (v_[k].z_m - b);
         if (b > 0.0 && xi >= 0.0 && xi <= 2.0 * b)
-            return (seg_slope_[k] - seg_slope_[k - 1]) / (2.0 * b);
+        {
+            const double tau = xi / (2.0 * b);
+            return (seg_slope_[k] - seg_slope_[k - 1]) * 6.0 * tau * (1.0 - tau) / (2.0 * b);
+        }
     }
     return 0.0;
 }

@@ -24,8 +24,8 @@ struct NozzleGeometry {
     std::vector<WallVertex> insert;  ///< insert wall (z ascending); empty for none
 };
 
-/// Piecewise-linear wall with a smoothed version (each corner replaced by a parabolic fillet
-/// of half-length `blend`): outside the fillets the smoothed wall equals the polyline.
+/// Piecewise-linear wall with a smoothed version (each corner replaced by a smoothstep-slope
+/// fillet of half-length `blend`): outside the fillets the smoothed wall equals the polyline.
 class Profile {
 public:
     /// Vertices with strictly increasing z and positive r; `blend_m` the fillet half-length.

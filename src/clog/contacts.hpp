@@ -1,0 +1,59 @@
+#pragma once
+// Hard frictional contacts between rods (capsules of diameter d) and with the nozzle wall,
+// resolved by projection (position-based, Mueller et al. 2007; friction as in Macklin et al.
+// 2014, "Unified particle physics for real-time applications"): each overlap is removed by a
+// displacement impulse weighted by the rods' resistive-force mobilities, then the contact
+// points' tangential slip during the step is removed up to Coulomb's mu times the normal
+// correction. Gauss-Seidel sweeps run downstream first until every overlap is below the
+// tolerance (a few percent of d) or the sweep limit is reached.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "clog/nozzle.hpp"
+#include "clog/rod_model.hpp"
+
+namespace roadfuse::clog {
+
+/// Closest points of two segments a0 + s a_dir (|s| <= ha) and b0 + t b_dir (|t| <= hb).
+struct SegmentPair {
+    double s;
+    double t;
+    double distance;
+};
+SegmentPair closest_points(const Rod& a, double ha, const Rod& b, double hb);
+
+/// Overlap of a rod point (radius `radius`) with the wall, and the wall's inward normal.
+struct WallHit {
+    double depth;  ///< > 0 when overlapping
+    Eigen::Vector3d normal;
+};
+WallHit wall_overlap(const Profile& wall, const Eigen::Vector3d& q, double radius);
+
+struct ContactParams {
+    double friction_rod = 0.3;   ///< Coulomb coefficient fibre-fibre (estimate)
+    double friction_wall = 0.3;  ///< fibre-wall (estimate)
+    double tolerance = 0.02;     ///< overlap tolerance, fraction of d
+    int max_sweeps = 60;
+    double margin = 1.0;  ///< candidate-list margin, fraction of d
+};
+
+/// Candidate pairs (i, j), i < j, of the rods in `query` with any rod, whose axes may come
+/// within d + margin (a uniform grid over chunks of the rods, chunk length 4 d).
+std::vector<std::pair<int, int>> candidate_pairs(const std::vector<Rod>& rods, const RodModel& m,
+                                                 double margin_m, const std::vector<int>& query);
+
+struct ProjectionStats {
+    int sweeps = 0;
+    double max_overlap = 0;  ///< after the last sweep, m
+    std::size_t contacts = 0;
+};
+
+/// Projects `rods` (predicted poses; `start` the poses at the start of the step) onto the
+/// non-overlap constraints with friction.
+ProjectionStats project_contacts(std::vector<Rod>& rods, const std::vector<Rod>& start,
+                                 const std::vector<std::pair<int, int>>& candidates,
+                                 const RodModel& m, const Profile& wall, const ContactParams& p);
+
+}  // namespace roadfuse::clog

@@ -1,0 +1,79 @@
+#pragma once
+// Tier B: overdamped rigid-rod simulation of the shrinking zone and outlet at the real fibre
+// aspect ratio (flow_field.hpp, rod_model.hpp, contacts.hpp). Fibres are fed at the top of the
+// zone by keeping a feed layer at the nominal volume fraction with the filament's orientation
+// (a_zz about 0.9), which passes the nominal fibre flux phi Q / v_fibre while the zone flows,
+// and are removed past the outlet. The verdict comes from the fibre outflow against that
+// nominal flux; the document's criterion (mean fibre speed below 0.5 mm/s at its 1.2 mm/s
+// inlet, i.e. below 0.417 x the bore's mean speed) is reported beside it.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "clog/contacts.hpp"
+#include "clog/crowding.hpp"
+#include "clog/nozzle.hpp"
+
+namespace roadfuse::clog {
+
+struct TierBConfig {
+    FibreSpec fibre;
+    NozzleGeometry nozzle;
+    double flow_rate_m3_s = 3.7699e-9;  ///< the document's 1.2 mm/s in the 2 mm bore
+    double viscosity_pa_s = 120.0;      ///< cancels out of the verdict (kept for forces)
+    std::uint64_t seed = 1;
+    int seeds = 1;
+    double zone_lengths = 1.0;    ///< zone top where R = R_outlet + zone_lengths x L (<= bore)
+    double flushes = 3.0;         ///< simulated time in zone volumes passed at Q
+    double warmup_flushes = 1.0;  ///< not counted in the outflow
+    double step_fraction = 0.4;   ///< largest rod-point displacement per step, fraction of d
+    double feed_a_zz = 0.9;
+    ContactParams contacts;
+    long max_steps = 400000;
+};
+
+/// Orientation of fibres in the shrinking zone, angle from the axis: 0-15, 15-30, 30-45,
+/// 45-90 degrees (the document's Fig. 13), as fractions.
+using OrientationHistogram = std::array<double, 4>;
+
+struct TierBRun {
+    std::uint64_t seed = 0;
+    double outflow_ratio = 0;
+    double velocity_ratio = 0;
+    double mean_fibre_speed_m_s = 0;
+    bool clogged = false;
+    long fibres_passed = 0;
+    long steps = 0;
+    int peak_fibres = 0;
+    double simulated_s = 0;
+    double max_overlap_rel = 0;  ///< worst residual overlap after projection, fraction of d
+    double wall_s = 0;
+    double rate_limited_share = 0;  ///< rod-steps slowed to keep the step (see kinematics)
+    OrientationHistogram orientation{};
+};
+
+struct TierBResult {
+    Verdict verdict = Verdict::flow;
+    double outflow_ratio = 0;
+    double velocity_ratio = 0;
+    double mean_fibre_speed_m_s = 0;
+    bool paper_criterion_clog = false;
+    double hazard = 0;  ///< clogs per fibre passed, over all seeds
+    long fibres_passed = 0;
+    int clogged_runs = 0;
+    long steps = 0;
+    int fibres = 0;  ///< peak number of fibres simulated at once
+    double wall_s = 0;
+    double max_overlap_rel = 0;
+    double rate_limited_share = 0;
+    OrientationHistogram orientation{};
+    std::vector<TierBRun> runs;
+};
+
+/// Verdict from the outflow ratio: >= 0.75 flow, < 0.25 clog, partial between.
+Verdict verdict_from_outflow(double outflow_ratio);
+
+TierBRun run_tier_b_seed(const TierBConfig& c, std::uint64_t seed);
+TierBResult run_tier_b(const TierBConfig& c);
+
+}  // namespace roadfuse::clog

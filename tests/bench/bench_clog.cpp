@@ -1,0 +1,110 @@
+// Benchmark of `roadfuse clog`: Tier A on the document's 12 cells, Tier B for L = 0.12 and
+// 0.45 mm at 26.68 %. Prints a table, or JSON rows (case, tier, fibres, steps, wall_s, verdict)
+// with --json. Options: --quick (short Tier B runs), --seeds N, --flushes F, --zone Z.
+#include <chrono>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "clog/crowding.hpp"
+#include "clog/paper_cells.hpp"
+#include "clog/tier_b.hpp"
+
+namespace {
+
+struct Row {
+    std::string name;
+    std::string tier;
+    long fibres;
+    long steps;
+    double wall_s;
+    std::string verdict;
+    double outflow;
+    double velocity_ratio;
+    double max_overlap;
+};
+
+std::string case_name(double length_m, double fraction) {
+    std::ostringstream s;
+    s << "L" << std::fixed << std::setprecision(2) << length_m * 1e3 << "_Vf"
+      << std::setprecision(2) << fraction * 100;
+    return s.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace roadfuse::clog;
+    bool json = false;
+    TierBConfig base;
+    std::vector<double> lengths = {0.12e-3, 0.45e-3};
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--json") json = true;
+        else if (a == "--quick") base.flushes = 1.5;
+        else if (a == "--seeds" && i + 1 < argc) base.seeds = std::stoi(argv[++i]);
+        else if (a == "--flushes" && i + 1 < argc) base.flushes = std::stod(argv[++i]);
+        else if (a == "--zone" && i + 1 < argc) base.zone_lengths = std::stod(argv[++i]);
+        else if (a == "--length" && i + 1 < argc) lengths = {std::stod(argv[++i]) * 1e-3};
+        else {
+            std::cerr << "bench_clog: unknown argument " << a << "\n";
+            return 2;
+        }
+    }
+    std::vector<Row> rows;
+    for (const auto& c : paper_cells()) {
+        const FibreSpec f{c.length_m, 7e-6, c.volume_fraction};
+        const int reps = 1000;
+        TierAResult a;
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int k = 0; k < reps; ++k) a = assess_tier_a(f, NozzleGeometry{});
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
+        rows.push_back({case_name(c.length_m, c.volume_fraction), "A", 0, 0, wall,
+                        to_string(a.verdict), -1, -1, 0});
+    }
+    for (double len : lengths) {
+        TierBConfig cfg = base;
+        cfg.fibre = {len, 7e-6, 0.2668};
+        const TierBResult r = run_tier_b(cfg);
+        rows.push_back({case_name(len, 0.2668), "B", r.fibres, r.steps, r.wall_s,
+                        to_string(r.verdict), r.outflow_ratio, r.velocity_ratio,
+                        r.max_overlap_rel});
+    }
+    if (json) {
+        nlohmann::json j = nlohmann::json::array();
+        for (const auto& r : rows) {
+            nlohmann::json o = {{"case", r.name}, {"tier", r.tier},     {"fibres", r.fibres},
+                                {"steps", r.steps}, {"wall_s", r.wall_s}, {"verdict", r.verdict}};
+            if (r.tier == "B") {
+                o["time_per_step_s"] = r.steps ? r.wall_s / r.steps : 0.0;
+                o["outflow_ratio"] = r.outflow;
+                o["velocity_ratio"] = r.velocity_ratio;
+                o["max_overlap_per_d"] = r.max_overlap;
+            }
+            j.push_back(o);
+        }
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::cout << std::left << std::setw(16) << "case" << std::setw(6) << "tier" << std::right
+              << std::setw(8) << "fibres" << std::setw(9) << "steps" << std::setw(12) << "wall_s"
+              << std::setw(13) << "ms/step" << std::setw(9) << "verdict" << std::setw(9)
+              << "outflow" << std::setw(10) << "v_ratio" << std::setw(10) << "overlap/d" << "\n";
+    for (const auto& r : rows) {
+        std::cout << std::left << std::setw(16) << r.name << std::setw(6) << r.tier << std::right
+                  << std::setw(8) << r.fibres << std::setw(9) << r.steps << std::setw(12)
+                  << std::setprecision(4) << std::scientific << r.wall_s << std::setw(13)
+                  << std::fixed << std::setprecision(3)
+                  << (r.steps ? 1e3 * r.wall_s / r.steps : 0.0) << std::setw(9) << r.verdict;
+        if (r.tier == "B")
+            std::cout << std::setw(9) << std::setprecision(3) << r.outflow << std::setw(10)
+                      << r.velocity_ratio << std::setw(10) << r.max_overlap;
+        std::cout << "\n";
+    }
+    return 0;
+}
