@@ -41,6 +41,12 @@ nlohmann::json case_json(const mps::CaseResult& r, const std::string& csv) {
                         {"passed", r.passed},     {"particles", r.particles},
                         {"steps", r.steps},       {"wall_s", r.wall_s},
                         {"detail", r.detail}};
+    if (!r.criteria.empty()) {
+        j["criteria"] = nlohmann::json::array();
+        for (const auto& c : r.criteria)
+            j["criteria"].push_back({{"name", c.name}, {"error", c.error},
+                                     {"tolerance", c.tolerance}, {"passed", c.passed}});
+    }
     if (!csv.empty()) j["csv"] = csv;
     return j;
 }

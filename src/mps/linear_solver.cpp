@@ -3,6 +3,8 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 
+#include "mps/ic0.hpp"
+
 namespace roadfuse::mps {
 namespace {
 
@@ -57,10 +59,7 @@ std::vector<CgResult> solve_cg_multi(const CsrMatrix& a, const std::vector<std::
                                      const CgSettings& settings) {
     if (a.rows == 0) return std::vector<CgResult>(b.size(), CgResult{0, 0.0, true});
     if (settings.preconditioner == Preconditioner::IncompleteCholesky) {
-        Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
-                                 Eigen::IncompleteCholesky<double, Eigen::Lower,
-                                                           Eigen::NaturalOrdering<int>>>
-            cg;
+        Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, detail::Ic0Preconditioner> cg;
         return run(cg, a, b, x, settings);
     }
     Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
@@ -71,11 +70,28 @@ std::vector<CgResult> solve_cg_multi(const CsrMatrix& a, const std::vector<std::
 
 CgResult solve_cg(const CsrMatrix& a, const std::vector<double>& b, std::vector<double>& x,
                   const CgSettings& settings) {
-    std::vector<std::vector<double>> bb{b};
-    std::vector<std::vector<double>> xx{std::move(x)};
-    const auto r = solve_cg_multi(a, bb, xx, settings);
-    x = std::move(xx.front());
-    return r.front();
+    if (a.rows == 0) return CgResult{0, 0.0, true};
+    const Eigen::Map<const Eigen::VectorXd> rhs(b.data(), a.rows);
+    Eigen::Map<Eigen::VectorXd> guess(x.data(), a.rows);
+    auto solve = [&](auto& cg) {
+        cg.setTolerance(settings.tolerance);
+        cg.setMaxIterations(settings.max_iterations);
+        cg.compute(as_eigen(a));
+        if (rhs.squaredNorm() == 0.0) {
+            guess.setZero();
+            return CgResult{0, 0.0, true};
+        }
+        guess = cg.solveWithGuess(rhs, guess);
+        return CgResult{static_cast<int>(cg.iterations()), cg.error(), cg.info() == Eigen::Success};
+    };
+    if (settings.preconditioner == Preconditioner::IncompleteCholesky) {
+        Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, detail::Ic0Preconditioner> cg;
+        return solve(cg);
+    }
+    Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
+                             Eigen::DiagonalPreconditioner<double>>
+        cg;
+    return solve(cg);
 }
 
 std::vector<double> multiply(const CsrMatrix& a, const std::vector<double>& x) {

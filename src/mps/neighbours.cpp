@@ -34,9 +34,11 @@ GridShape grid_shape(const Domain& d, double radius) {
     const double height = d.max.y - d.min.y;
     if (!(width > 0.0) || !(height > 0.0) || !(radius > 0.0))
         throw InputError("MPS domain must have a positive size and search radius");
-    g.nx = std::max(1, static_cast<int>(std::floor(width / radius)));
-    g.ny = std::max(1, static_cast<int>(std::floor(height / radius)));
-    if (g.periodic && g.nx < 3)
+    // Cells of at least half the radius, searched over a 5 x 5 stencil: fewer candidates
+    // than 3 x 3 cells of the full radius.
+    g.nx = std::max(1, static_cast<int>(std::floor(2.0 * width / radius)));
+    g.ny = std::max(1, static_cast<int>(std::floor(2.0 * height / radius)));
+    if (g.periodic && g.nx < 5)
         throw InputError("periodic MPS domain must be at least 3 search radii wide");
     g.cell_x = width / g.nx;
     g.cell_y = height / g.ny;
@@ -78,14 +80,13 @@ void build_neighbours(const std::vector<Vec2>& position, const Domain& domain, d
         const int cx = c % g.nx;
         const int cy = c / g.nx;
         const std::size_t first = out.index.size();
-        for (int dy = -1; dy <= 1; ++dy) {
+        for (int dy = -2; dy <= 2; ++dy) {
             const int y = cy + dy;
             if (y < 0 || y >= g.ny) continue;
-            for (int dx = -1; dx <= 1; ++dx) {
+            for (int dx = -2; dx <= 2; ++dx) {
                 int x = cx + dx;
                 if (g.periodic) x = (x + g.nx) % g.nx;
                 else if (x < 0 || x >= g.nx) continue;
-                if (g.periodic && g.nx < 3 && dx != 0) continue;
                 const int cell = y * g.nx + x;
                 for (int k = grid.cell_start[static_cast<std::size_t>(cell)];
                      k < grid.cell_start[static_cast<std::size_t>(cell) + 1]; ++k) {

@@ -1,7 +1,7 @@
 #pragma once
 // Neighbour search by a cell-linked list rebuilt each step, O(N): particles are binned into
-// square cells at least as wide as the search radius, and each particle looks in its own and
-// the eight surrounding cells. The list is stored compressed (CSR), each particle's
+// cells at least half the search radius wide, and each particle looks in the 5 x 5 cells
+// around its own. The list is stored compressed (CSR), each particle's
 // neighbours sorted by index. The search radius carries a skin so that the list stays
 // complete while particles move within one step.
 #include <cstddef>

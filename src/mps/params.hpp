@@ -9,6 +9,7 @@
 
 namespace roadfuse::mps {
 
+/// Jacobi, or zero-fill incomplete Cholesky in the natural order (IC(0)).
 enum class Preconditioner { Jacobi, IncompleteCholesky };
 enum class ViscosityMode { Implicit, Explicit, Off };
 
@@ -17,7 +18,7 @@ struct KernelParams {
     double density_radius_factor = 2.1;   ///< r_e / l0 for n, gradient, divergence
     double laplacian_radius_factor = 3.1; ///< r_e / l0 for the Laplacian (Eq. 13)
     double min_distance_factor = 0.1;     ///< r clamp of Eq. 10, in l0
-    double skin_factor = 0.5;             ///< neighbour-list skin, in l0
+    double skin_factor = 0.3;             ///< neighbour-list skin, in l0
 };
 
 struct PressureParams {
@@ -61,7 +62,7 @@ struct SurfaceTensionParams {
 
 struct TimeStepParams {
     double courant = 0.2;
-    double surface_tension_factor = 0.25;  ///< dt <= f sqrt(rho l0^3 / (2 pi sigma))
+    double surface_tension_factor = 0.15;  ///< dt <= f sqrt(rho l0^3 / (2 pi sigma))
     double dt_max_s = 1e-3;
     double dt_min_s = 1e-12;               ///< a smaller step is a numerical failure
 };

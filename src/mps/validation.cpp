@@ -59,6 +59,10 @@ namespace validation {
 
 void finish(CaseResult& r, const State& s, long steps, const Stopwatch& clock) {
     r.passed = std::isfinite(r.error) && r.error <= r.tolerance;
+    for (auto& c : r.criteria) {
+        c.passed = std::isfinite(c.error) && c.error <= c.tolerance;
+        r.passed = r.passed && c.passed;
+    }
     r.particles = s.particles.size();
     r.steps = steps;
     r.wall_s = clock.seconds();

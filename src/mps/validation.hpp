@@ -26,6 +26,14 @@ struct Series {
     std::vector<std::vector<double>> rows;
 };
 
+/// One acceptance criterion of a case (a case passes when all of its criteria do).
+struct Criterion {
+    std::string name;
+    double error = 0.0;
+    double tolerance = 0.0;
+    bool passed = false;
+};
+
 struct CaseResult {
     std::string name;
     std::string metric;
@@ -36,6 +44,7 @@ struct CaseResult {
     long steps = 0;
     double wall_s = 0.0;
     std::string detail;  ///< the measured and expected values in words
+    std::vector<Criterion> criteria;  ///< when a case has more than one
     Series series;
 };
 

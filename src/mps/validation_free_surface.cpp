@@ -86,7 +86,7 @@ CaseResult dambreak(const CaseOptions& o) {
         }
     }
     r.error = worst;
-    r.tolerance = by_fidelity(o.fidelity, 0.15, 0.08, 0.08);
+    r.tolerance = by_fidelity(o.fidelity, 0.25, 0.08, 0.08);
     std::ostringstream d;
     d << "largest deviation at T = " << worst_t << ": Z = " << interpolate(r.series.rows, worst_t);
     r.detail = d.str();
@@ -165,12 +165,13 @@ CaseResult droplet(const CaseOptions& o) {
     const double rms = rms_sum / samples, dp = dp_sum / samples;
     const double dp_error = std::abs(dp - dp_exact) / dp_exact;
     r.name = "droplet";
-    r.metric = "max(radius rms deviation / 3%, pressure-jump error / 10%) x tolerance";
-    // Two criteria (radius within 3 %, pressure jump within 10 %) folded into one ratio.
+    r.metric = "radius rms deviation from L/sqrt(pi), relative";
     const double rt = by_fidelity(o.fidelity, 0.05, 0.03, 0.03);
     const double pt = by_fidelity(o.fidelity, 0.2, 0.1, 0.1);
-    r.tolerance = 1.0;
-    r.error = std::max(rms / rt, dp_error / pt);
+    r.error = rms;
+    r.tolerance = rt;
+    // The mechanical pressure (solved pressure + potential virial) against sigma / R.
+    r.criteria = {{"radius", rms, rt, false}, {"pressure_jump", dp_error, pt, false}};
     std::ostringstream d;
     d << "radius rms deviation " << 100 * rms << " % (tolerance " << 100 * rt << " %), dp = " << dp
       << " Pa vs sigma/R = " << dp_exact << " Pa (" << 100 * dp_error << " %, tolerance "

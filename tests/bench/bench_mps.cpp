@@ -1,0 +1,83 @@
+// MPS benchmark: the 2D dam break (validation scene) at three resolutions, a fixed number of
+// steps on one thread, with explicit and with implicit viscosity. Prints particles, steps,
+// mean pressure-CG iterations per solve, wall and CPU seconds and million particle-steps per
+// wall second (Mpps). On a shared machine compare wall with CPU seconds.
+//   ./tests/bench/run.sh mps [--json] [--steps N]
+#include <chrono>
+#include <ctime>
+#include <cstdlib>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mps/validation.hpp"
+
+namespace {
+
+struct Row {
+    std::size_t particles;
+    long steps;
+    double cg_iterations;
+    double wall_s;
+    double cpu_s;
+    double mpps;
+    bool implicit_viscosity;
+};
+
+Row run(int columns, long steps, bool implicit_viscosity) {
+    using namespace roadfuse::mps;
+    Params p;
+    State s = dambreak_scene(columns, 0.05, p);
+    p.viscosity.mode = implicit_viscosity ? ViscosityMode::Implicit : ViscosityMode::Explicit;
+    Workspace w = make_workspace(p);
+    long iterations = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    for (long k = 0; k < steps; ++k) iterations += step(s, p, w).pressure_iterations;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    const double ps = static_cast<double>(s.particles.size()) * static_cast<double>(steps);
+    return {s.particles.size(), steps, static_cast<double>(iterations) / static_cast<double>(steps),
+            wall, cpu, ps / wall * 1e-6, implicit_viscosity};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    bool json = false;
+    long steps = 300;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--json") == 0) json = true;
+        else if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc) steps = std::atol(argv[++i]);
+        else {
+            std::cerr << "usage: bench_mps [--json] [--steps N]\n";
+            return 2;
+        }
+    }
+    std::vector<Row> rows;
+    for (const bool implicit : {false, true})
+        for (const int columns : {20, 40, 62}) rows.push_back(run(columns, steps, implicit));
+    if (json) {
+        nlohmann::json j = nlohmann::json::array();
+        for (const auto& r : rows)
+            j.push_back({{"particles", r.particles}, {"steps", r.steps},
+                         {"cg_iterations", r.cg_iterations}, {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s},
+                         {"mpps", r.mpps}, {"implicit_viscosity", r.implicit_viscosity}});
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::cout << "MPS dam break, one thread, " << steps << " steps per run\n"
+              << "particles  steps  cg_iterations  wall_s   cpu_s   mpps  implicit_viscosity\n";
+    for (const auto& r : rows)
+        std::cout << std::setw(9) << r.particles << std::setw(7) << r.steps << std::setw(15)
+                  << std::fixed << std::setprecision(1) << r.cg_iterations << std::setw(8)
+                  << std::setprecision(2) << r.wall_s << std::setw(8) << r.cpu_s << std::setw(7)
+                  << std::setprecision(3)
+                  << r.mpps << "  " << (r.implicit_viscosity ? "yes" : "no") << "\n";
+    return 0;
+}
