@@ -15,4 +15,4 @@ if [ ! -f "$root/tests/bench/bench_$name.cpp" ]; then
 fi
 build="${ROADFUSE_BENCH_BUILD:-$root/build}"
 ROADFUSE_TARGETS="bench_$name roadfuse" "$root/scripts/setup.sh" "$build" >/dev/null
-exec "$build/tests/bench/bench_$name" "$@"
+exec "$build/bin/bench_$name" "$@"
