@@ -136,7 +136,7 @@ void Reader::feed_line(std::string_view line, long line_no) {
         for (const char* c = p; c < star; ++c) sum ^= static_cast<unsigned char>(*c);
         double given = -1;
         const char* after = parse_number(star + 1, code_end, given);
-        if (after == star + 1 || static_cast<unsigned>(given) != sum)
+        if (after == star + 1 || !(given >= 0 && given < 256) || static_cast<unsigned>(given) != sum)
             warn(line_no, "checksum mismatch (computed " + std::to_string(sum) + ")");
         code_end = star;
     }
@@ -421,6 +421,10 @@ void Reader::arc(Move& m, int code, const Words& w, long line_no) {
         cy = 0.5 * (sy + ey) + side * h * dx / d;
     } else {
         warn(line_no, "arc without I/J or R; read as a straight move");
+        return;
+    }
+    if (!(std::fabs(cx) <= 2 * kAbsurdMm && std::fabs(cy) <= 2 * kAbsurdMm)) {
+        warn(line_no, "arc centre beyond 20 m; read as a straight move");
         return;
     }
     m.kind = cw ? MoveKind::ArcCw : MoveKind::ArcCcw;
