@@ -51,6 +51,31 @@ double clockwise_angle(double fx, double fy, double tx, double ty) {
 
 Point2 xy(const Vertex& v) { return {v->point().x(), v->point().y()}; }
 
+// Splits a closed walk at every vertex it visits twice (an empty region touching itself at a
+// vertex where three or more pieces of material meet), so that every ring is simple.
+void split_simple(const std::vector<Vertex>& walk, std::vector<Ring>& rings) {
+    std::vector<Vertex> stack;
+    std::map<Vertex, std::size_t> at;
+    auto emit = [&](std::size_t from) {
+        Ring r;
+        for (std::size_t k = from; k < stack.size(); ++k) r.push_back(xy(stack[k]));
+        if (r.size() >= 3) rings.push_back(std::move(r));
+    };
+    for (const Vertex& v : walk) {
+        const auto it = at.find(v);
+        if (it == at.end()) {
+            at[v] = stack.size();
+            stack.push_back(v);
+            continue;
+        }
+        const std::size_t k = it->second;
+        emit(k);
+        for (std::size_t j = k + 1; j < stack.size(); ++j) at.erase(stack[j]);
+        stack.resize(k + 1);
+    }
+    emit(0);
+}
+
 // Chains the edges into closed rings. At a vertex shared by two pieces (a pinch) the ring
 // takes the outgoing edge met first clockwise from the incoming edge, so rings stay simple.
 std::vector<Ring> chain_rings(EdgeMap edges) {
@@ -61,9 +86,9 @@ std::vector<Ring> chain_rings(EdgeMap edges) {
             Vertex prev = start;
             Vertex cur = it->second.back();
             it->second.pop_back();
-            Ring ring{xy(start)};
+            std::vector<Vertex> walk{start};
             while (cur != start) {
-                ring.push_back(xy(cur));
+                walk.push_back(cur);
                 auto& outs = edges[cur];
                 if (outs.empty()) break;  // open chain: cannot happen for a valid alpha shape
                 const Point2 p = xy(prev), c = xy(cur);
@@ -78,7 +103,7 @@ std::vector<Ring> chain_rings(EdgeMap edges) {
                 cur = outs[best];
                 outs.erase(outs.begin() + static_cast<long>(best));
             }
-            if (ring.size() >= 3) rings.push_back(std::move(ring));
+            split_simple(walk, rings);
         }
     }
     return rings;

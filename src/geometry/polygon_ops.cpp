@@ -3,6 +3,7 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/convex_hull_2.h>
 #include <CGAL/minkowski_sum_2.h>
 
 #include <cmath>
@@ -65,24 +66,30 @@ Region from_set(const CSet& set) {
     return out;
 }
 
+// Each piece is its outer ring minus its holes; the pieces are then joined (so an island
+// inside another piece's hole is kept).
 CSet to_set(const Region& r) {
-    std::vector<CPolygon> outers;
-    std::vector<CPolygon> holes;
+    std::vector<CPwh> pieces;
     for (const auto& p : r) {
         CPolygon o = to_cgal(p.outer, true);
-        if (!o.is_empty()) outers.push_back(std::move(o));
+        if (o.is_empty()) continue;
+        std::vector<CPolygon> holes;
         for (const Ring& h : p.holes) {
             CPolygon c = to_cgal(h, true);
             if (!c.is_empty()) holes.push_back(std::move(c));
         }
-    }
-    CSet set;
-    if (!outers.empty()) set.join(outers.begin(), outers.end());
-    if (!holes.empty()) {
+        if (holes.empty()) {
+            pieces.emplace_back(std::move(o));
+            continue;
+        }
+        CSet piece(o);
         CSet cut;
         cut.join(holes.begin(), holes.end());
-        set.difference(cut);
+        piece.difference(cut);
+        piece.polygons_with_holes(std::back_inserter(pieces));
     }
+    CSet set;
+    if (!pieces.empty()) set.join(pieces.begin(), pieces.end());
     return set;
 }
 
@@ -93,6 +100,34 @@ CPolygon box_polygon(const Box& b) {
     p.push_back(CPoint(b.x_max, b.y_max));
     p.push_back(CPoint(b.x_min, b.y_max));
     return p;
+}
+
+// The Minkowski sum of one edge with the convex pen: the hull of the pen at both ends.
+CPolygon edge_sum(const CPoint& a, const CPoint& b, const CPolygon& pen) {
+    std::vector<CPoint> pts;
+    pts.reserve(2 * pen.size());
+    for (auto v = pen.vertices_begin(); v != pen.vertices_end(); ++v) {
+        pts.push_back(a + (*v - CGAL::ORIGIN));
+        pts.push_back(b + (*v - CGAL::ORIGIN));
+    }
+    CPolygon hull;
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull.container()));
+    return hull;
+}
+
+// P + pen as P joined with the sum of every boundary edge with the pen. Slower than the
+// reduced convolution but valid for pieces whose holes touch the outer ring at a vertex.
+CSet sum_by_edges(const CPwh& piece, const CPolygon& pen) {
+    std::vector<CPolygon> parts;
+    auto add_ring = [&](const CPolygon& ring) {
+        for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e)
+            parts.push_back(edge_sum(e->source(), e->target(), pen));
+    };
+    add_ring(piece.outer_boundary());
+    for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) add_ring(*h);
+    CSet set(piece);
+    set.join(parts.begin(), parts.end());
+    return set;
 }
 
 }  // namespace
@@ -140,7 +175,15 @@ Region dilated(const Region& r, double radius, int sides) {
     to_set(r).polygons_with_holes(std::back_inserter(pieces));
     std::vector<CPwh> grown;
     grown.reserve(pieces.size());
-    for (const CPwh& p : pieces) grown.push_back(CGAL::minkowski_sum_2(p, pen));
+    for (const CPwh& p : pieces) {
+        try {
+            grown.push_back(CGAL::minkowski_sum_2(p, pen));
+        } catch (const std::exception&) {
+            // The reduced convolution refuses holes touching the outer ring at a vertex
+            // (common on particle lattices): sum edge by edge instead.
+            sum_by_edges(p, pen).polygons_with_holes(std::back_inserter(grown));
+        }
+    }
     CSet set;
     if (!grown.empty()) set.join(grown.begin(), grown.end());
     return from_set(set);

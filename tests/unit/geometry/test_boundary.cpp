@@ -129,3 +129,37 @@ TEST(Boundary, ParticlesOfTheGeometricPairMeasureLikeItsPolygons) {
 
 }  // namespace
 }  // namespace roadfuse::geometry
+
+namespace roadfuse::geometry {
+namespace {
+
+TEST(Boundary, RaggedCloudsWithPinchesAndHolesGiveValidOutlines) {
+    // Jittered lattices with random particles missing: many holes and pieces touching at a
+    // vertex. The outline must stay valid (no exception) and cover about the particles' area.
+    // Exact lattices (jitter 0) are the hard case: holes touch the outer ring at vertices.
+    struct Cloud {
+        unsigned seed;
+        double drop, jitter;
+    };
+    for (const Cloud c : {Cloud{1, 0.25, 0.3}, Cloud{2, 0.25, 0.3}, Cloud{3, 0.25, 0.3},
+                          Cloud{9, 0.4, 0.0}, Cloud{10, 0.4, 0.0}, Cloud{4, 0.1, 0.0}}) {
+        const unsigned seed = c.seed;
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::vector<Point2> pts;
+        for (int i = 0; i < 40; ++i)
+            for (int j = 0; j < 20; ++j)
+                if (u(rng) > c.drop)
+                    pts.push_back({(i + 0.5 + c.jitter * (u(rng) - 0.5)) * l0,
+                                   (j + 0.5 + c.jitter * (u(rng) - 0.5)) * l0});
+        Region r;
+        ASSERT_NO_THROW(r = boundary_from_particles(pts, {l0})) << seed;
+        ASSERT_FALSE(r.empty());
+        const double ratio = area(r) / (pts.size() * l0 * l0);
+        EXPECT_GT(ratio, 0.8) << seed;
+        EXPECT_LT(ratio, 1.6) << seed;  // up to 40 % of the cells are empty, many filled over
+    }
+}
+
+}  // namespace
+}  // namespace roadfuse::geometry

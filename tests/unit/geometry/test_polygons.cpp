@@ -66,3 +66,15 @@ TEST(PolygonOps, SelfIntersectingRingIsANumericalError) {
 
 }  // namespace
 }  // namespace roadfuse::geometry
+
+namespace roadfuse::geometry {
+namespace {
+
+TEST(PolygonOps, IslandInsideAnotherPiecesHoleIsKept) {
+    const Region r = normalized({{square(0, 0, 5), {square(1, 1, 3)}}, {square(2, 2, 1), {}}});
+    EXPECT_NEAR(area(r), 25 - 9 + 1, 1e-12);
+    EXPECT_EQ(r.size(), 2u);
+}
+
+}  // namespace
+}  // namespace roadfuse::geometry
