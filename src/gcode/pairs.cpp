@@ -16,13 +16,13 @@
 namespace roadfuse::gcode {
 namespace {
 
-constexpr double kMergeDeviation = 2e-6;  ///< m
+constexpr double kMergeDeviation = 5e-6;  ///< m
 constexpr std::size_t kMaxPieceVertices = 64;
 
 struct Piece {
     double x0, y0, x1, y1;
     double len;
-    double t0, t1;       ///< print time at both ends
+    double t0, t1;              ///< print time at both ends
     double area, speed, width;  ///< length-weighted means
     std::uint32_t road, seq;
     long line;
@@ -31,9 +31,9 @@ struct Piece {
 struct PiecePair {
     std::uint32_t a, b;  ///< pieces; a is printed first
     double overlap, spacing;
-    double ta, tb;       ///< print times at the middle of the overlap
-    bool p_first;        ///< the first piece tested is printed first
-    bool hidden = false; ///< another road lies between the two
+    double ta, tb;        ///< print times at the middle of the overlap
+    bool p_first;         ///< the first piece tested is printed first
+    bool hidden = false;  ///< another road lies between the two
 };
 
 double dist_to_line(double px, double py, double ax, double ay, double bx, double by) {
@@ -73,11 +73,11 @@ void road_pieces(const Analysis& a, std::uint32_t road_index, std::vector<Piece>
             t_end = s.t_start_s + (s.speed_m_s > 0 ? l / s.speed_m_s : 0.0);
         }
         const Segment& last = segs[j - 1];
-        const double chord = std::hypot(static_cast<double>(last.x1) - s0.x0,
-                                        static_cast<double>(last.y1) - s0.y0);
+        const double chord =
+            std::hypot(static_cast<double>(last.x1) - s0.x0, static_cast<double>(last.y1) - s0.y0);
         if (chord > 1e-9 && len > 0)
-            out.push_back({s0.x0, s0.y0, last.x1, last.y1, chord, s0.t_start_s, t_end,
-                           area / len, speed / len, width / len, road_index, seq++,
+            out.push_back({s0.x0, s0.y0, last.x1, last.y1, chord, s0.t_start_s, t_end, area / len,
+                           speed / len, width / len, road_index, seq++,
                            static_cast<long>(s0.line)});
         i = j;
     }
@@ -222,8 +222,9 @@ struct Occlusion {
                 }
             }
         }
-        pps.erase(std::remove_if(pps.begin(), pps.end(), [](const PiecePair& q) { return q.hidden; }),
-                  pps.end());
+        pps.erase(
+            std::remove_if(pps.begin(), pps.end(), [](const PiecePair& q) { return q.hidden; }),
+            pps.end());
     }
 };
 
@@ -231,8 +232,10 @@ struct Occlusion {
 void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>& pieces,
                 std::vector<PiecePair>& pps, double min_overlap, std::vector<Pair>& out) {
     std::sort(pps.begin(), pps.end(), [&](const PiecePair& x, const PiecePair& y) {
-        const auto& xa = pieces[x.a]; const auto& ya = pieces[y.a];
-        const auto& xb = pieces[x.b]; const auto& yb = pieces[y.b];
+        const auto& xa = pieces[x.a];
+        const auto& ya = pieces[y.a];
+        const auto& xb = pieces[x.b];
+        const auto& yb = pieces[y.b];
         if (xa.road != ya.road) return xa.road < ya.road;
         if (xb.road != yb.road) return xb.road < yb.road;
         if (xa.seq != ya.seq) return xa.seq < ya.seq;
@@ -246,8 +249,10 @@ void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>&
         long a_seq = pieces[pps[i].a].seq;
         long glo = pieces[pps[i].b].seq, ghi = glo, plo = glo, phi = glo;
         while (j < pps.size()) {
-            const auto& pa = pieces[pps[j - 1].a]; const auto& pb = pieces[pps[j - 1].b];
-            const auto& na = pieces[pps[j].a]; const auto& nb = pieces[pps[j].b];
+            const auto& pa = pieces[pps[j - 1].a];
+            const auto& pb = pieces[pps[j - 1].b];
+            const auto& na = pieces[pps[j].a];
+            const auto& nb = pieces[pps[j].b];
             const long da = static_cast<long>(na.seq) - a_seq, bs = nb.seq;
             if (na.road != pa.road || nb.road != pb.road || da < 0 || da > 2) break;
             if (bs < std::min(plo, glo) - 2 || bs > std::max(phi, ghi) + 2) break;
@@ -266,8 +271,10 @@ void join_pairs(const Analysis& a, const Layer& layer, const std::vector<Piece>&
             overlap += pp.overlap;
             spacing += pp.spacing * pp.overlap;
             area[0] += pieces[pp.a].area * pp.overlap, area[1] += pieces[pp.b].area * pp.overlap;
-            speed[0] += pieces[pp.a].speed * pp.overlap, speed[1] += pieces[pp.b].speed * pp.overlap;
-            width[0] += pieces[pp.a].width * pp.overlap, width[1] += pieces[pp.b].width * pp.overlap;
+            speed[0] += pieces[pp.a].speed * pp.overlap,
+                speed[1] += pieces[pp.b].speed * pp.overlap;
+            width[0] += pieces[pp.a].width * pp.overlap,
+                width[1] += pieces[pp.b].width * pp.overlap;
             line[0] = std::min(line[0], pieces[pp.a].line);
             line[1] = std::min(line[1], pieces[pp.b].line);
         }
@@ -324,20 +331,23 @@ std::vector<Pair> find_pairs(const Analysis& a, const Options& o) {
             for (auto k = grid.piece_first[i]; k < grid.piece_first[i + 1]; ++k) {
                 const long c = grid.piece_cells[k], cx = c % grid.nx, cy = c / grid.nx;
                 for (long y = std::max(0L, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y) {
-                    const auto row = static_cast<std::size_t>(y * grid.nx);
-                    const auto lo = grid.start[row + static_cast<std::size_t>(std::max(0L, cx - 1))];
-                    const auto hi = grid.start[row + static_cast<std::size_t>(std::min(grid.nx - 1, cx + 1)) + 1];
-                    for (auto it = lo; it < hi; ++it) {  // three neighbouring cells of a row
-                        const std::uint32_t j = grid.items[it];
-                        if (j <= i || stamp[j] == i) continue;
-                        stamp[j] = i;
-                        const Piece& q = pieces[j];
-                        if (p.road == q.road && q.seq == p.seq + 1) continue;
-                        PiecePair pp;
-                        if (!test_pair(p, q, lim, pp)) continue;
-                        pp.a = pp.p_first ? i : j;
-                        pp.b = pp.p_first ? j : i;
-                        pps.push_back(pp);
+                    for (long x = std::max(0L, cx - 1); x <= std::min(grid.nx - 1, cx + 1); ++x) {
+                        // a cell lists its pieces in increasing order: start after i
+                        const auto cell = static_cast<std::size_t>(y * grid.nx + x);
+                        const auto* first = grid.items.data() + grid.start[cell];
+                        const auto* last = grid.items.data() + grid.start[cell + 1];
+                        for (const auto* it = std::upper_bound(first, last, i); it < last; ++it) {
+                            const std::uint32_t j = *it;
+                            if (stamp[j] == i) continue;
+                            stamp[j] = i;
+                            const Piece& q = pieces[j];
+                            if (p.road == q.road && q.seq == p.seq + 1) continue;
+                            PiecePair pp;
+                            if (!test_pair(p, q, lim, pp)) continue;
+                            pp.a = pp.p_first ? i : j;
+                            pp.b = pp.p_first ? j : i;
+                            pps.push_back(pp);
+                        }
                     }
                 }
             }
