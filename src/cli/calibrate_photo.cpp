@@ -108,14 +108,10 @@ PhotoResult measure_photo(const std::string& path, const PhotoSettings& s) {
         throw InputError({path, std::nullopt, ""}, e.message());
     }
     r.warnings.insert(r.warnings.end(), r.seg.warnings.begin(), r.seg.warnings.end());
-    const int found = static_cast<int>(r.seg.roads.size());
-    r.roads_printed = s.roads > 0 ? s.roads : found;
+    // --roads 2 with one object found: a fused pair, its area split evenly.
+    r.roads_printed = s.roads > 0 ? s.roads : static_cast<int>(r.seg.roads.size());
     r.spacing_mm = s.spacing_mm;
     if (s.spacing_mm) checked_positive(*s.spacing_mm, "--spacing");
-    if (s.roads > found)
-        r.warnings.push_back(std::to_string(found) + " separate object(s) for --roads " +
-                             std::to_string(s.roads) +
-                             ": taken as fused roads, the area split evenly");
     return r;
 }
 
@@ -289,8 +285,13 @@ std::vector<std::string> overlay_lines(const PhotoResult& r, const calibration::
 }
 
 void write_overlay(const PhotoResult& r, const calibration::Result* res, const std::string& path) {
-    const auto canvas =
-        imaging::draw_overlay(r.image, r.seg, r.bar, {overlay_lines(r, res), r.warnings});
+    auto canvas = imaging::draw_overlay(r.image, r.seg, r.bar, {overlay_lines(r, res), r.warnings});
+    if (const auto g = joint_metrics(r)) {  // the joint line, where the gaps are measured
+        const MmFrame f = frame_of(r);
+        const double x = f.x0_px + g->joint_x_m * 1e3 / f.mm_per_px + 0.5;
+        const auto [w, h] = extent_px(r.seg);
+        canvas.line({x, f.y0_px + 1.0}, {x, f.y0_px + 1.0 - h}, {230, 60, 230}, 1);
+    }
     canvas.save_png(path);
 }
 
