@@ -212,7 +212,8 @@ void print_text(const gcode::Analysis& a, const gcode::Summary& s) {
                                        : "the line width")
               << ")\n";
     for (std::size_t i = 0; i < a.warnings.size() && i < 10; ++i)
-        std::cerr << "roadfuse: " << a.file << ":" << a.warnings[i].line
+        std::cerr << "roadfuse: " << a.file
+                  << (a.warnings[i].line > 0 ? ":" + std::to_string(a.warnings[i].line) : "")
                   << ": warning: " << a.warnings[i].message << "\n";
 }
 

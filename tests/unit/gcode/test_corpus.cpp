@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <cstring>
+#include <fstream>
 #include <map>
 
 #include "gcode/summary.hpp"
@@ -209,6 +211,36 @@ TEST(CorpusLayers, VolumetricFileAreasAreLineWidthTimesHeight) {
     ASSERT_FALSE(a.segments.empty());
     EXPECT_NEAR(a.segments.front().area_m2 * 1e6, 0.4 * 0.3, 1e-6);
     EXPECT_NEAR(a.segments.front().length_m() * 1e3, 56.4, 1e-4);
+}
+
+TEST(Samples, EdgeCaseFilesInTheRepositoryDoWhatTheirHeadersSay) {
+    // gcode/*.gcode with a "; expect: layers=N pairs=M [spacing_mm=S]" line.
+    namespace fs = std::filesystem;
+    int checked = 0;
+    for (const auto& e : fs::directory_iterator(fs::path(ROADFUSE_SOURCE_DIR) / "gcode")) {
+        std::ifstream in(e.path());
+        std::string line, expect;
+        while (std::getline(in, line))
+            if (line.rfind("; expect:", 0) == 0) expect = line;
+        if (expect.empty()) continue;
+        auto value = [&](const char* key) -> std::optional<double> {
+            const auto p = expect.find(std::string(" ") + key + "=");
+            if (p == std::string::npos) return std::nullopt;
+            return std::stod(expect.substr(p + std::strlen(key) + 2));
+        };
+        const auto a = analyze_file(e.path().string());
+        if (auto n = value("layers")) {
+            EXPECT_EQ(a.layers.size(), static_cast<std::size_t>(*n)) << e.path();
+        }
+        if (auto n = value("pairs")) {
+            EXPECT_EQ(a.pairs.size(), static_cast<std::size_t>(*n)) << e.path();
+        }
+        if (auto s = value("spacing_mm")) {
+            for (const auto& p : a.pairs) EXPECT_NEAR(p.spacing_m * 1e3, *s, 1e-3) << e.path();
+        }
+        ++checked;
+    }
+    EXPECT_GE(checked, 3);
 }
 
 }  // namespace
