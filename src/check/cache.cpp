@@ -65,7 +65,7 @@ bool ResultCache::store(std::string_view key, const nlohmann::json& payload) con
                             {"payload", payload},
                             {"checksum", hex64(fnv1a64(payload.dump()))}};
     try {
-        write_file_atomic(entry_path(key), entry.dump());
+        write_file_atomic(entry_path(key), entry.dump(), Durability::unflushed);
         return true;
     } catch (const std::exception&) {
         return false;

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <exception>
+#include <mutex>
 #include <thread>
 
 #include "calibration/calibration.hpp"
@@ -12,7 +14,6 @@
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "geometry/road_model.hpp"
-#include "planning/recommend.hpp"
 
 namespace roadfuse::check {
 namespace {
@@ -28,6 +29,8 @@ nlohmann::json prediction_to_json(const Prediction& p) {
             {"critical_spacing_m", p.critical_spacing_m},
             {"full_fusion_spacing_m", p.full_fusion_spacing_m},
             {"undecided", p.undecided},
+            {"assessed", p.assessed},
+            {"note", p.note},
             {"model", p.model}};
 }
 
@@ -47,6 +50,8 @@ std::optional<Prediction> prediction_from_json(const nlohmann::json& j) {
         p.full_fusion_spacing_m = j.at("full_fusion_spacing_m").get<double>();
         p.undecided = j.at("undecided").get<bool>();
         p.model = j.at("model").get<std::string>();
+        p.assessed = j.at("assessed").get<bool>();
+        p.note = j.at("note").get<std::string>();
         return p;
     } catch (const nlohmann::json::exception&) {
         return std::nullopt;
@@ -91,24 +96,48 @@ geometry::RoadSection class_road(const Conditions& c) {
     return {c.layer_height_m, 0.5 * (c.area_first_m2 + c.area_second_m2)};
 }
 
+ScreenPoint screen_point(const geometry::RoadSection& road, double spacing_m) {
+    const geometry::GapTolerances tol;
+    const geometry::JointFill j = geometry::geometric_joint(road, spacing_m);
+    ScreenPoint p;
+    p.state = geometry::geometric_state(road, spacing_m, tol);
+    p.gap_m = p.state == GapState::separated ? road.height_m : j.gap_m;
+    p.void_fraction = std::max(0.0, 1.0 - road.area_m2 / (spacing_m * road.height_m));
+    return p;
+}
+
+namespace {
+
+// Largest spacing in (lo, hi) at which `ok` holds, to 0.1 um, given that it holds at lo, fails
+// at hi and only worsens with spacing.
+template <class Pred>
+double largest_spacing(double lo, double hi, Pred ok) {
+    for (int i = 0; i < 60 && hi - lo > 1e-7; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (ok(mid) ? lo : hi) = mid;
+    }
+    return lo;
+}
+
+}  // namespace
+
 Prediction geometric_prediction(const Conditions& c, const CheckOptions& o) {
-    planning::RecommendInput in;
-    in.road = class_road(c);
-    in.void_tolerance = o.void_tolerance;
-    in.margin_m = 0.0;
-    if (c.spacing_m > 0.0) in.current_spacing_m = c.spacing_m;
-    const planning::Recommendation rec = planning::recommend(in);
+    const geometry::RoadSection road = class_road(c);
+    const double width = geometry::road_width_m(road);  // throws for an impossible road
     Prediction p;
     p.model = "geometric";
-    p.critical_spacing_m = rec.search.critical_spacing_m;
-    p.full_fusion_spacing_m = rec.search.full_fusion_spacing_m;
-    if (rec.current) {
-        const geometry::GapMetrics& g = rec.current->gap;
-        p.state = g.state;
-        p.void_fraction = g.void_fraction;
-        p.bottom_gap_m = g.bottom_gap_m;
-        p.top_gap_m = g.top_gap_m;
-        p.neck_m = g.neck_m;
+    const double lo = 1e-3 * width, hi = 4.0 * width;
+    p.critical_spacing_m = largest_spacing(
+        lo, hi, [&](double s) { return screen_point(road, s).state != GapState::separated; });
+    p.full_fusion_spacing_m = largest_spacing(lo, hi, [&](double s) {
+        const ScreenPoint q = screen_point(road, s);
+        return q.state == GapState::fused && q.void_fraction <= o.void_tolerance;
+    });
+    if (c.spacing_m > 0.0) {
+        const ScreenPoint q = screen_point(road, c.spacing_m);
+        p.state = q.state;
+        p.void_fraction = q.void_fraction;
+        p.bottom_gap_m = p.top_gap_m = q.gap_m;
     } else {
         p.state = GapState::fused;  // roads on top of each other: nothing to open
     }
@@ -154,10 +183,21 @@ std::vector<Conditions> pair_conditions(const gcode::Analysis& a, const CheckOpt
 }
 
 // Runs job(i) for i in [0, n) on `threads` workers (all cores when 0).
+// The first exception a job throws is rethrown on the calling thread after all have joined.
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& job) {
     std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
     auto work = [&] {
-        for (std::size_t i = next++; i < n; i = next++) job(i);
+        for (std::size_t i = next++; i < n; i = next++) {
+            try {
+                job(i);
+            } catch (...) {
+                const std::lock_guard<std::mutex> lock(failure_mutex);
+                if (!failure) failure = std::current_exception();
+                next = n;
+            }
+        }
     };
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int workers = std::min<int>(threads > 0 ? threads : hw, static_cast<int>(n));
@@ -165,6 +205,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
     for (int t = 1; t < workers; ++t) pool.emplace_back(work);
     work();
     for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
 }
 
 // Phase 1: cache look-ups and the geometric screen. Phase 2: the particle model for the
@@ -184,13 +225,22 @@ void evaluate_classes(CheckResult& r, const CheckOptions& o, const ResultCache& 
                 return;
             }
         }
-        c.prediction = geometric_prediction(c.cls.conditions, o);
+        try {
+            c.prediction = geometric_prediction(c.cls.conditions, o);
+        } catch (const InputError& e) {  // a road the model cannot describe: not assessed
+            c.prediction = Prediction{};
+            c.prediction.assessed = false;
+            c.prediction.model = "geometric";
+            c.prediction.note = e.message();
+        }
     });
     std::vector<std::size_t> to_simulate;
     const bool particles = o.fidelity != "geometric";
     for (std::size_t i = 0; i < r.classes.size(); ++i) {
         const ClassResult& c = r.classes[i];
-        if (c.cache_hit || !particles || !(c.prediction.undecided || o.simulate_all)) continue;
+        if (c.cache_hit || !particles || !c.prediction.assessed ||
+            !(c.prediction.undecided || o.simulate_all))
+            continue;
         if (o.max_simulations && static_cast<int>(to_simulate.size()) >= *o.max_simulations) {
             ++r.undecided_left_to_geometric;
             continue;
@@ -247,7 +297,9 @@ CheckResult run_check(gcode::Analysis analysis, const std::string& material_key,
 GapState worst_state(const CheckResult& r) {
     GapState worst = GapState::fused;
     for (std::size_t i = 0; i < r.pair_class.size(); ++i) {
-        const GapState s = r.classes[r.pair_class[i]].prediction.state;
+        const Prediction& p = r.classes[r.pair_class[i]].prediction;
+        if (!p.assessed) continue;
+        const GapState s = p.state;
         if (static_cast<int>(s) > static_cast<int>(worst)) worst = s;
     }
     return worst;

@@ -30,8 +30,22 @@ struct Prediction {
     double critical_spacing_m = 0;     ///< largest spacing at which the roads still join
     double full_fusion_spacing_m = 0;  ///< largest spacing with no gap and little void
     bool undecided = false;            ///< the geometric screen is not conclusive here
+    bool assessed = true;              ///< false: the model cannot describe these roads
+    std::string note;                  ///< why not assessed
     std::string model;                 ///< "geometric" or the particle fidelity
 };
+
+/// The geometric model at one spacing, analytically (geometry::geometric_joint): the state,
+/// the notch depth left open at the top and bottom of the joint, and the void in the band
+/// between the centre lines, which mass conservation makes max(0, 1 - A/(s h)). It agrees with
+/// the CGAL measurement of the same model (geometry::evaluate_geometric), which the tests
+/// verify, and costs microseconds instead of milliseconds.
+struct ScreenPoint {
+    geometry::GapState state;
+    double gap_m;
+    double void_fraction;
+};
+ScreenPoint screen_point(const geometry::RoadSection& road, double spacing_m);
 
 /// A particle model for undecided classes (absent when the build has none).
 using ParticleModel = std::function<Prediction(const Conditions&)>;

@@ -75,6 +75,7 @@ std::vector<LayerPicture> pictures(const CheckResult& r) {
     for (std::size_t k = 0; k < r.checked_pairs.size(); ++k) {
         const auto& pair = r.analysis.pairs[r.checked_pairs[k]];
         const auto& pred = r.classes[r.pair_class[k]].prediction;
+        if (!pred.assessed) continue;
         auto& lp = by_layer[pair.layer];
         lp.layer = pair.layer;
         for (auto road : pair.roads) {  // a road shows the worst of the pairs it is in

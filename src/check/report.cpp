@@ -27,6 +27,18 @@ std::string feature_pair(const CheckResult& r, const gcode::Pair& p) {
 
 using Counts = std::array<long, 3>;
 
+std::string state_name(const Prediction& p) {
+    return p.assessed ? geometry::to_string(p.state) : "not_assessed";
+}
+
+// A CSV cell: quoted when it holds a comma or a quote.
+std::string csv_cell(const std::string& s) {
+    if (s.find_first_of(",\"") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+}
+
 struct Group {  // flagged pairs of one layer, feature pair and state
     int layer;
     std::string features;
@@ -43,7 +55,7 @@ std::vector<Group> flagged_groups(const CheckResult& r, const ReportOptions& o) 
         const auto& pair = r.analysis.pairs[r.checked_pairs[k]];
         const std::uint32_t cls = r.pair_class[k];
         const auto& pred = r.classes[cls].prediction;
-        if (static_cast<int>(pred.state) < static_cast<int>(o.flag_from)) continue;
+        if (!pred.assessed || static_cast<int>(pred.state) < static_cast<int>(o.flag_from)) continue;
         const std::string f = feature_pair(r, pair);
         auto [it, fresh] = groups.try_emplace({pair.layer, f, static_cast<int>(pred.state)},
                                               Group{pair.layer, f, pred.state, cls, pair.lines[1]});
@@ -107,9 +119,17 @@ void write_text_report(std::ostream& out, const CheckResult& r, const ReportOpti
     Counts total{};
     std::map<std::string, Counts> by_feature;
     std::map<int, Counts> by_layer;
+    std::map<std::string, std::pair<long, long>> not_assessed;  // note -> count, first line
     for (std::size_t k = 0; k < r.checked_pairs.size(); ++k) {
         const auto& pair = a.pairs[r.checked_pairs[k]];
-        const int s = static_cast<int>(r.classes[r.pair_class[k]].prediction.state);
+        const Prediction& pred = r.classes[r.pair_class[k]].prediction;
+        if (!pred.assessed) {
+            auto [it, fresh] = not_assessed.try_emplace(pred.note, 0, pair.lines[1]);
+            ++it->second.first;
+            it->second.second = std::min(it->second.second, pair.lines[1]);
+            continue;
+        }
+        const int s = static_cast<int>(pred.state);
         ++total[s];
         ++by_feature[feature_pair(r, pair)][s];
         ++by_layer[pair.layer][s];
@@ -123,6 +143,8 @@ void write_text_report(std::ostream& out, const CheckResult& r, const ReportOpti
         out << "note: " << r.undecided_left_to_geometric
             << " undecided classes were left to the geometric model (--max-simulations)\n";
     write_counts(out << "summary\n", "all pairs", total);
+    for (const auto& [note, n] : not_assessed)
+        out << a.file << ":" << n.second << ": note: " << n.first << " pairs not assessed: " << note << "\n";
     out << "by feature pair\n";
     for (const auto& [f, c] : by_feature) write_counts(out, f, c);
     std::vector<std::pair<int, Counts>> layers(by_layer.begin(), by_layer.end());
@@ -148,7 +170,8 @@ void write_text_report(std::ostream& out, const CheckResult& r, const ReportOpti
     // figures do not show (speed, delay) are listed once.
     std::vector<std::string> recommendations;
     for (const auto& c : r.classes) {
-        if (static_cast<int>(c.prediction.state) < static_cast<int>(o.flag_from)) continue;
+        if (!c.prediction.assessed || static_cast<int>(c.prediction.state) < static_cast<int>(o.flag_from))
+            continue;
         std::string text = recommendation(c);
         if (std::find(recommendations.begin(), recommendations.end(), text) == recommendations.end())
             recommendations.push_back(std::move(text));
@@ -160,11 +183,12 @@ void write_text_report(std::ostream& out, const CheckResult& r, const ReportOpti
 nlohmann::json json_report(const CheckResult& r, const ReportOptions& o) {
     nlohmann::json j;
     Counts total{};
+    long not_assessed = 0;
     nlohmann::json findings = nlohmann::json::array();
     for (std::size_t k = 0; k < r.checked_pairs.size(); ++k) {
         const auto& pair = r.analysis.pairs[r.checked_pairs[k]];
         const auto& c = r.classes[r.pair_class[k]];
-        ++total[static_cast<int>(c.prediction.state)];
+        if (c.prediction.assessed) ++total[static_cast<int>(c.prediction.state)]; else ++not_assessed;
         findings.push_back({{"layer", pair.layer},
                             {"z_mm", pair.z_m * 1e3},
                             {"lines", {pair.lines[0], pair.lines[1]}},
@@ -172,12 +196,13 @@ nlohmann::json json_report(const CheckResult& r, const ReportOptions& o) {
                                           r.analysis.features.at(pair.features[1]).name}},
                             {"spacing_mm", pair.spacing_m * 1e3},
                             {"layer_height_mm", pair.layer_height_m * 1e3},
-                            {"state", geometry::to_string(c.prediction.state)},
+                            {"state", state_name(c.prediction)},
                             {"void_fraction", c.prediction.void_fraction},
                             {"critical_spacing_mm", c.prediction.critical_spacing_m * 1e3},
                             {"recommended_spacing_mm", c.recommended_spacing_m * 1e3},
                             {"class", r.pair_class[k]},
                             {"model", c.prediction.model}});
+        if (!c.prediction.assessed) findings.back()["note"] = c.prediction.note;
     }
     j["file"] = r.analysis.file;
     j["material"] = o.material;
@@ -186,7 +211,8 @@ nlohmann::json json_report(const CheckResult& r, const ReportOptions& o) {
     j["simulated_classes"] = r.simulated_classes;
     j["cache_hits"] = r.cache_hits;
     j["undecided_left_to_geometric"] = r.undecided_left_to_geometric;
-    j["summary"] = {{"fused", total[0]}, {"partial", total[1]}, {"separated", total[2]}};
+    j["summary"] = {{"fused", total[0]}, {"partial", total[1]}, {"separated", total[2]},
+                    {"not_assessed", not_assessed}};
     j["findings"] = std::move(findings);
     j["wall_s"] = r.wall_s;
     return j;
@@ -201,11 +227,11 @@ void write_csv_report(std::ostream& out, const CheckResult& r) {
         const auto& c = r.classes[r.pair_class[k]];
         const auto& cond = r.pair_conditions[k];
         out << p.layer << "," << p.z_m * 1e3 << "," << p.lines[0] << "," << p.lines[1] << ","
-            << r.analysis.features.at(p.features[0]).name << ","
-            << r.analysis.features.at(p.features[1]).name << "," << p.spacing_m * 1e3 << ","
+            << csv_cell(r.analysis.features.at(p.features[0]).name) << ","
+            << csv_cell(r.analysis.features.at(p.features[1]).name) << "," << p.spacing_m * 1e3 << ","
             << p.layer_height_m * 1e3 << "," << cond.area_first_m2 * 1e6 << ","
             << cond.area_second_m2 * 1e6 << "," << cond.speed_m_s * 1e3 << "," << cond.delay_s << ","
-            << geometry::to_string(c.prediction.state) << "," << c.prediction.void_fraction << ","
+            << state_name(c.prediction) << "," << c.prediction.void_fraction << ","
             << c.prediction.bottom_gap_m * 1e3 << "," << c.prediction.top_gap_m * 1e3 << ","
             << c.prediction.critical_spacing_m * 1e3 << "," << c.recommended_spacing_m * 1e3 << ","
             << c.prediction.model << "\n";

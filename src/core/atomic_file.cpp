@@ -33,7 +33,10 @@ void fsync_path(const fs::path& p) {
 
 }  // namespace
 
-void write_file_atomic(const fs::path& path, const std::function<void(std::ostream&)>& writer) {
+namespace {
+
+void write_atomic(const fs::path& path, const std::function<void(std::ostream&)>& writer,
+                  Durability durability) {
     const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
     if (!fs::is_directory(dir)) {
         throw InputError({path.string(), std::nullopt, ""},
@@ -51,7 +54,7 @@ void write_file_atomic(const fs::path& path, const std::function<void(std::ostre
             out.flush();
             if (!out) throw InputError({path.string(), std::nullopt, ""}, "write failed");
         }
-        fsync_path(tmp);
+        if (durability == Durability::flushed) fsync_path(tmp);
         fs::rename(tmp, path);
     } catch (...) {
         std::error_code ec;
@@ -60,8 +63,16 @@ void write_file_atomic(const fs::path& path, const std::function<void(std::ostre
     }
 }
 
-void write_file_atomic(const fs::path& path, std::string_view content) {
-    write_file_atomic(path, [&](std::ostream& out) { out.write(content.data(), content.size()); });
+}  // namespace
+
+void write_file_atomic(const fs::path& path, const std::function<void(std::ostream&)>& writer) {
+    write_atomic(path, writer, Durability::flushed);
+}
+
+void write_file_atomic(const fs::path& path, std::string_view content, Durability durability) {
+    write_atomic(
+        path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); },
+        durability);
 }
 
 }  // namespace roadfuse

@@ -8,9 +8,15 @@
 
 namespace roadfuse {
 
+/// Whether the data is flushed to the disk before the rename. Without it the rename is still
+/// atomic for other processes, and a crash of this one never leaves a partial file; only a
+/// power loss may (what a checksummed cache entry tolerates).
+enum class Durability { flushed, unflushed };
+
 /// Writes `content` to `path` atomically (temporary file + fsync + rename).
 /// Throws InputError naming the path when the directory is missing or not writable.
-void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+void write_file_atomic(const std::filesystem::path& path, std::string_view content,
+                       Durability durability = Durability::flushed);
 
 /// Streams into a temporary file through `writer`, then renames it to `path`.
 /// If `writer` throws, the temporary file is removed and the target is left untouched.

@@ -1,0 +1,147 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli/run_cli.hpp"
+
+namespace roadfuse::test {
+namespace {
+namespace fs = std::filesystem;
+
+std::string sample(const std::string& name) {
+    return std::string(ROADFUSE_SOURCE_DIR) + "/gcode/" + name;
+}
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("roadfuse-check-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+TEST(CheckCli, ExitCodesGateThePrint) {
+    EXPECT_EQ(run_cli("check --no-cache " + sample("square-sound.gcode")).exit_code, 0);
+    EXPECT_EQ(run_cli("check --no-cache " + sample("paper-case-d-two-roads.gcode")).exit_code, 0);
+    // Case E is joined with a gap: passes the default gate, fails --fail-on partial.
+    EXPECT_EQ(run_cli("check --no-cache " + sample("paper-case-e-two-roads.gcode")).exit_code, 0);
+    EXPECT_EQ(run_cli("check --no-cache --fail-on partial " + sample("paper-case-e-two-roads.gcode")).exit_code, 1);
+    EXPECT_EQ(run_cli("check --no-cache " + sample("square-underextruded.gcode")).exit_code, 1);
+}
+
+TEST(CheckCli, TextReportHasGnuStyleFindingsAndRecommendations) {
+    const auto r = run_cli("check --no-cache " + sample("square-underextruded.gcode"));
+    EXPECT_NE(r.out.find(sample("square-underextruded.gcode") + ":"), std::string::npos);
+    EXPECT_NE(r.out.find(": warning: layer 0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("separated"), std::string::npos);
+    EXPECT_NE(r.out.find("critical spacing"), std::string::npos);
+    EXPECT_NE(r.out.find("recommendations"), std::string::npos);
+    EXPECT_NE(r.out.find("PrusaSlicer"), std::string::npos);
+}
+
+TEST(CheckCli, JsonHasTheDocumentedKeys) {
+    const auto r = run_cli("check --no-cache --json " + sample("paper-case-e-two-roads.gcode"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* k : {"pairs_checked", "classes", "simulated_classes", "cache_hits", "summary",
+                          "findings", "schema_version"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["summary"]["partial"], 1);
+    const auto& f = j["findings"].at(0);
+    for (const char* k : {"layer", "z_mm", "lines", "features", "spacing_mm", "layer_height_mm",
+                          "state", "void_fraction", "critical_spacing_mm", "model"})
+        EXPECT_TRUE(f.contains(k)) << k;
+    EXPECT_EQ(f["state"], "partial");
+    EXPECT_NEAR(f["spacing_mm"].get<double>(), 0.70, 0.001);
+    EXPECT_EQ(f["model"], "geometric");
+}
+
+TEST(CheckCli, CsvAndMapsAreWritten) {
+    const fs::path d = temp_dir("out");
+    const auto r = run_cli("check --no-cache --csv " + (d / "pairs.csv").string() + " --svg " +
+                           (d / "svg").string() + " --png " + (d / "png").string() + " " +
+                           sample("square-sound.gcode"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string csv = read_text(d / "pairs.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 191);  // header + 190 pairs
+    EXPECT_TRUE(fs::exists(d / "svg" / "layer-0000.svg"));
+    EXPECT_TRUE(fs::exists(d / "png" / "layer-0003.png"));
+    EXPECT_NE(read_text(d / "svg" / "layer-0000.svg").find("fused"), std::string::npos);
+    fs::remove_all(d);
+}
+
+TEST(CheckCli, CacheHitMissAndCorruptEntry) {
+    const fs::path d = temp_dir("cache");
+    const std::string args = "check --json --cache " + d.string() + " " + sample("square-underextruded.gcode");
+    const auto first = nlohmann::json::parse(run_cli(args).out);
+    EXPECT_EQ(first["cache_hits"], 0);
+    const auto second = nlohmann::json::parse(run_cli(args).out);
+    EXPECT_EQ(second["cache_hits"], second["classes"]);
+    EXPECT_EQ(second["summary"], first["summary"]);
+    for (const auto& e : fs::directory_iterator(d)) std::ofstream(e.path(), std::ios::trunc) << "{\"garbage";
+    const auto third = nlohmann::json::parse(run_cli(args).out);
+    EXPECT_EQ(third["cache_hits"], 0);  // every damaged entry detected and recomputed
+    EXPECT_EQ(third["summary"], first["summary"]);
+    const auto fourth = nlohmann::json::parse(run_cli(args).out);
+    EXPECT_EQ(fourth["cache_hits"], fourth["classes"]);
+    fs::remove_all(d);
+}
+
+TEST(CheckCli, TwoConcurrentRunsShareACache) {
+    const fs::path d = temp_dir("concurrent");
+    const std::string args = "check --json --cache " + d.string() + " " + sample("square-sound.gcode");
+    CliResult a, b;
+    std::thread ta([&] { a = run_cli(args); });
+    std::thread tb([&] { b = run_cli(args); });
+    ta.join();
+    tb.join();
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    ASSERT_EQ(b.exit_code, 0) << b.err;
+    EXPECT_EQ(nlohmann::json::parse(a.out)["summary"], nlohmann::json::parse(b.out)["summary"]);
+    const auto again = nlohmann::json::parse(run_cli(args).out);
+    EXPECT_EQ(again["cache_hits"], again["classes"]);
+    for (const auto& e : fs::directory_iterator(d))
+        EXPECT_EQ(e.path().extension(), ".json") << e.path();  // no temporaries left
+    fs::remove_all(d);
+}
+
+TEST(CheckCli, FlowRatioAndCalibration) {
+    EXPECT_EQ(run_cli("check --no-cache --flow-ratio 0.8 " + sample("square-sound.gcode")).exit_code, 1);
+    EXPECT_EQ(run_cli("check --no-cache --flow-ratio 0 " + sample("square-sound.gcode")).exit_code, 2);
+}
+
+TEST(CheckCli, BadInputExitsTwo) {
+    const auto missing = run_cli("check /nonexistent/part.gcode");
+    EXPECT_EQ(missing.exit_code, 2);
+    EXPECT_NE(missing.err.find("/nonexistent/part.gcode"), std::string::npos);
+    EXPECT_EQ(run_cli("check --no-cache --fidelity standard " + sample("square-sound.gcode")).exit_code, 2);
+    EXPECT_EQ(run_cli("check --no-cache --fail-on never " + sample("square-sound.gcode")).exit_code, 2);
+    EXPECT_EQ(run_cli("check --no-cache --layers 5-2 " + sample("square-sound.gcode")).exit_code, 2);
+    EXPECT_EQ(run_cli("check --no-cache --material nosuch " + sample("square-sound.gcode")).exit_code, 2);
+}
+
+TEST(CheckCli, EveryCorpusFileIsCheckedAtGeometricFidelity) {
+    const fs::path corpus = fs::path(ROADFUSE_SHARED_DIR) / "gcode-corpus";
+    ASSERT_TRUE(fs::is_directory(corpus)) << corpus;
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(corpus)) {
+        if (e.path().extension() != ".gcode") continue;
+        const auto r = run_cli("check --no-cache --json \"" + e.path().string() + "\"");
+        EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << e.path() << ": " << r.err;
+        const auto j = nlohmann::json::parse(r.out, nullptr, false);
+        ASSERT_FALSE(j.is_discarded()) << e.path();
+        EXPECT_GT(j["pairs_checked"].get<long>(), 0) << e.path();
+        const auto& s = j["summary"];
+        EXPECT_EQ(s["fused"].get<long>() + s["partial"].get<long>() + s["separated"].get<long>() +
+                      s["not_assessed"].get<long>(),
+                  j["pairs_checked"].get<long>());
+        ++files;
+    }
+    EXPECT_EQ(files, 15);
+}
+
+}  // namespace
+}  // namespace roadfuse::test
