@@ -19,5 +19,6 @@ void add_pairs(CLI::App& app, Runner& run);
 void add_clog(CLI::App& app, Runner& run);
 void add_compare(CLI::App& app, Runner& run);
 void add_recommend(CLI::App& app, Runner& run);
+void add_check(CLI::App& app, Runner& run);
 
 }  // namespace roadfuse::cli

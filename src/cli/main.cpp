@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     cli::add_clog(app, run);
     cli::add_compare(app, run);
     cli::add_recommend(app, run);
+    cli::add_check(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,169 @@
+// `roadfuse check FILE`: predicts the gaps of every adjacent road pair before printing.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "check/cache.hpp"
+#include "check/check.hpp"
+#include "check/maps.hpp"
+#include "check/report.hpp"
+#include "cli/commands.hpp"
+#include "cli/output.hpp"
+#include "clog/crowding.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/json_output.hpp"
+#include "materials/material_file.hpp"
+
+namespace roadfuse::cli {
+namespace {
+
+struct CheckCliOptions {
+    std::string file;
+    std::string material = "onyx";
+    std::string calibration;
+    std::optional<double> flow_ratio;
+    std::string fidelity = "geometric";
+    std::string layers;
+    std::vector<std::string> features;
+    double margin_mm = 0.011;
+    std::optional<double> time_limit_s;
+    bool json = false;
+    std::string csv;
+    std::string svg_dir;
+    std::string png_dir;
+    std::string fail_on = "separated";
+    std::string cache_dir;
+    bool no_cache = false;
+    std::optional<int> max_simulations;
+    int threads = 0;
+    std::optional<double> nozzle_mm;
+    std::optional<double> filament_mm;
+};
+
+void parse_layers(const std::string& text, gcode::Options& g) {
+    if (text.empty()) return;
+    const auto dash = text.find('-');
+    try {
+        std::size_t used = 0;
+        g.first_layer = std::stoi(text.substr(0, dash), &used);
+        g.last_layer = dash == std::string::npos ? g.first_layer : std::stoi(text.substr(dash + 1));
+    } catch (const std::exception&) {
+        throw InputError("--layers '" + text + "': expected N or A-B");
+    }
+    if (g.first_layer < 0 || g.last_layer < g.first_layer)
+        throw InputError("--layers '" + text + "': expected 0 <= A <= B");
+}
+
+std::string material_key(const materials::Material& m) {
+    return m.name + "@" + check::hex64(check::fnv1a64(materials::material_to_json(m).dump()));
+}
+
+int run_check_command(const CheckCliOptions& o) {
+    if (o.fail_on != "partial" && o.fail_on != "separated" && o.fail_on != "clog")
+        throw InputError("--fail-on '" + o.fail_on + "': expected partial, separated or clog");
+    const materials::Material material = materials::load_material(o.material);
+    gcode::Options g;
+    parse_layers(o.layers, g);
+    if (o.nozzle_mm) g.nozzle_m = *o.nozzle_mm * 1e-3;
+    if (o.filament_mm) g.filament_diameter_m = *o.filament_mm * 1e-3;
+    check::CheckOptions c;
+    c.fidelity = o.fidelity;
+    c.flow_ratio = o.flow_ratio;
+    c.calibration_file = o.calibration;
+    c.cache_dir = o.no_cache ? "" : (o.cache_dir.empty() ? check::default_cache_dir().string() : o.cache_dir);
+    c.max_simulations = o.max_simulations;
+    c.threads = o.threads;
+    c.margin_m = o.margin_mm * 1e-3;
+    c.features = o.features;
+    c.time_limit_s = o.time_limit_s;
+    const check::CheckResult r = check::run_check(gcode::analyze_file(o.file, g), material_key(material), c);
+    // Tier A for the material in the nozzle the G-code names; a geometry outside the clogging
+    // model's range is reported, not fatal.
+    std::optional<clog::TierAResult> clog_verdict;
+    std::string clog_note;
+    try {
+        clog_verdict = clog::assess_material(material, r.analysis.nozzle_m);
+    } catch (const InputError& e) {
+        clog_note = e.message();
+    }
+    const bool clogs = clog_verdict && clog_verdict->verdict == clog::Verdict::clog;
+
+    check::ReportOptions ro;
+    ro.material = material.name;
+    if (!o.csv.empty())
+        write_file_atomic(o.csv, [&](std::ostream& out) { check::write_csv_report(out, r); });
+    std::vector<std::string> maps;
+    if (!o.svg_dir.empty()) maps = check::write_layer_maps(r, o.svg_dir, check::MapFormat::svg);
+    if (!o.png_dir.empty()) {
+        auto png = check::write_layer_maps(r, o.png_dir, check::MapFormat::png);
+        maps.insert(maps.end(), png.begin(), png.end());
+    }
+    if (o.json) {
+        nlohmann::json j = json_envelope();
+        j.update(check::json_report(r, ro));
+        if (clog_verdict) {
+            j["clog"] = {{"verdict", clog::to_string(clog_verdict->verdict)},
+                         {"tier", "A"},
+                         {"nozzle_mm", r.analysis.nozzle_m * 1e3},
+                         {"crowding", clog_verdict->crowding},
+                         {"contact_number", clog_verdict->contact_number},
+                         {"tent_number", clog_verdict->tent_number}};
+        } else {
+            j["clog"] = {{"verdict", nullptr}, {"note", clog_note}};
+        }
+        j["maps"] = maps;
+        print_json(j);
+    } else {
+        check::write_text_report(std::cout, r, ro);
+        if (clogs)
+            std::cout << r.analysis.file << ": warning: " << material.name << " is predicted to clog a "
+                      << fixed(r.analysis.nozzle_m * 1e3, 2) << " mm nozzle by fibre bridging (crowding "
+                      << fixed(clog_verdict->crowding, 2) << ", tent number "
+                      << fixed(clog_verdict->tent_number, 2) << "; see roadfuse clog)\n";
+        if (!clog_note.empty()) std::cout << "clogging not assessed: " << clog_note << "\n";
+        if (!maps.empty())
+            std::cout << "maps: " << maps.size() << " files in "
+                      << (o.svg_dir.empty() ? o.png_dir : o.svg_dir) << "\n";
+    }
+    const auto worst = check::worst_state(r);
+    // --fail-on clog keeps the default gap level (separated) and adds the clog verdict.
+    const bool gaps = o.fail_on == "partial" ? worst != geometry::GapState::fused
+                                             : worst == geometry::GapState::separated;
+    const bool fail = gaps || (o.fail_on == "clog" && clogs);
+    return fail ? kFindings : kOk;
+}
+
+}  // namespace
+
+void add_check(CLI::App& app, Runner& run) {
+    auto o = std::make_shared<CheckCliOptions>();
+    auto* cmd = app.add_subcommand("check", "Predict the gaps of every adjacent road pair of a G-code");
+    cmd->add_option("file", o->file, "G-code file")->required();
+    cmd->add_option("--material", o->material, "Bundled material name or TOML file")->capture_default_str();
+    cmd->add_option("--calibration", o->calibration, "Calibration file (flow ratio by flow rate)");
+    cmd->add_option("--flow-ratio", o->flow_ratio, "Measured/commanded area, applied to every road");
+    cmd->add_option("--fidelity", o->fidelity, "geometric | coarse | standard | fine")
+        ->check(CLI::IsMember({"geometric", "coarse", "standard", "fine"}))->capture_default_str();
+    cmd->add_option("--layers", o->layers, "Layers to check: N or A-B (0-based)");
+    cmd->add_option("--features", o->features, "Feature kinds or names to check (comma separated)")
+        ->delimiter(',');
+    cmd->add_option("--margin", o->margin_mm, "Margin below the full-fusion spacing, mm")->capture_default_str();
+    cmd->add_option("--time-limit", o->time_limit_s, "Stop starting simulations after this many seconds");
+    cmd->add_flag("--json", o->json, "JSON report (every pair) on stdout");
+    cmd->add_option("--csv", o->csv, "Write every pair as CSV");
+    cmd->add_option("--svg", o->svg_dir, "Write one SVG map per layer into this folder");
+    cmd->add_option("--png", o->png_dir, "Write one PNG map per layer into this folder");
+    cmd->add_option("--fail-on", o->fail_on, "Exit 1 when a pair is at least: partial | separated | clog")
+        ->capture_default_str();
+    cmd->add_option("--cache", o->cache_dir, "Cache folder (default: the user's cache directory)");
+    cmd->add_flag("--no-cache", o->no_cache, "Do not read or write the cache");
+    cmd->add_option("--max-simulations", o->max_simulations, "Cap on particle simulations");
+    cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
+    cmd->add_option("--nozzle", o->nozzle_mm, "Nozzle diameter, mm (default: from the G-code)");
+    cmd->add_option("--filament-diameter", o->filament_mm, "Filament diameter, mm (default: from the G-code)");
+    cmd->callback([&run, o] { run = [o] { return run_check_command(*o); }; });
+}
+
+}  // namespace roadfuse::cli
