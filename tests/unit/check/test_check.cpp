@@ -110,3 +110,47 @@ TEST(Check, UndecidedClassesGoToTheParticleModelUpToTheCap) {
 
 }  // namespace
 }  // namespace roadfuse::check
+
+namespace roadfuse::check {
+namespace {
+
+// The analytic screen is the geometric model itself: it must agree with the CGAL measurement
+// of the same cross-section (geometry::evaluate_geometric) wherever the state is not on a
+// knife edge.
+TEST(Screen, AgreesWithTheCgalMeasurementOfTheGeometricModel) {
+    int compared = 0;
+    for (double h : {0.1e-3, 0.2e-3, 0.3e-3}) {
+        for (double width : {0.4e-3, 0.6e-3}) {
+            const geometry::RoadSection road{h, geometry::road_area_m2(width, h, geometry::RoadShape::stadium)};
+            for (int k = 0; k <= 8; ++k) {
+                const double s = (0.80 + 0.04 * k) * width;
+                const ScreenPoint p = screen_point(road, s);
+                const geometry::GapMetrics g = geometry::evaluate_geometric(road, s);
+                EXPECT_EQ(p.state, g.state) << "h " << h << " w " << width << " s " << s;
+                EXPECT_NEAR(p.void_fraction, g.void_fraction, 0.005) << "h " << h << " s " << s;
+                if (g.state == geometry::GapState::partial) {
+                    EXPECT_NEAR(p.gap_m, g.bottom_gap_m, 2e-6) << "h " << h << " s " << s;
+                    EXPECT_NEAR(p.gap_m, g.top_gap_m, 2e-6) << "h " << h << " s " << s;
+                }
+                ++compared;
+            }
+        }
+    }
+    EXPECT_EQ(compared, 54);
+}
+
+TEST(Screen, CriticalSpacingIsTheStadiumWidthAndFullFusionIsBelowIt) {
+    Conditions c;
+    c.layer_height_m = 0.179e-3;
+    c.area_first_m2 = c.area_second_m2 = 0.1185e-6;  // the paper's case E, per road
+    c.spacing_m = 0.70e-3;
+    const Prediction p = geometric_prediction(c, {});
+    EXPECT_NEAR(p.critical_spacing_m, 0.700e-3, 0.001e-3);  // validation-data: w = 0.700 mm
+    EXPECT_LT(p.full_fusion_spacing_m, p.critical_spacing_m);
+    EXPECT_GE(p.full_fusion_spacing_m, 0.1185e-6 / 0.179e-3);  // at least the nominal A/h
+    EXPECT_EQ(p.state, geometry::GapState::partial);
+    EXPECT_NEAR(p.void_fraction, 1.0 - 0.1185 / (0.70 * 0.179), 1e-9);
+}
+
+}  // namespace
+}  // namespace roadfuse::check
