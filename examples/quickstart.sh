@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on bundled defaults: installs what is missing, builds, and checks a bundled
 # G-code (an under-extruded 20 mm square) for gaps between adjacent roads with the embedded
-# Onyx material. Exit status: that of `roadfuse check` (1 means it found separated roads).
+# Onyx material. The sample is meant to show findings: the script succeeds when the check ran
+# (roadfuse check itself exits 1 when it finds separated roads, for use as a print gate).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh" "$root/build" >/dev/null
@@ -13,5 +14,5 @@ status=0
 "$bin" check "$sample" --material onyx --svg "$maps" --no-cache || status=$?
 echo
 echo "SVG maps of every layer, roads coloured by predicted state: $maps"
-echo "(exit status $status: 0 all roads join, 1 separated roads found)"
-exit "$status"
+echo "(roadfuse check exit status $status: 0 all roads join, 1 separated roads found)"
+[ "$status" -le 1 ] || exit "$status"
