@@ -323,15 +323,22 @@ std::vector<Pair> find_pairs(const Analysis& a, const Options& o) {
         pieces.clear();
         for (auto r = layer.first_road; r < layer.end_road; ++r) road_pieces(a, r, pieces, verts);
         if (pieces.size() < 2) continue;
-        grid.build(pieces, lim.max_spacing);
+        grid.build(pieces, lim.max_spacing * 1.4143);
         stamp.assign(pieces.size(), ~0u);
         pps.clear();
         for (std::uint32_t i = 0; i < pieces.size(); ++i) {
             const Piece& p = pieces[i];
+            const bool along_x = std::fabs(p.x1 - p.x0) >= std::fabs(p.y1 - p.y0);
             for (auto k = grid.piece_first[i]; k < grid.piece_first[i + 1]; ++k) {
                 const long c = grid.piece_cells[k], cx = c % grid.nx, cy = c / grid.nx;
-                for (long y = std::max(0L, cy - 1); y <= std::min(grid.ny - 1, cy + 1); ++y) {
-                    for (long x = std::max(0L, cx - 1); x <= std::min(grid.nx - 1, cx + 1); ++x) {
+                // Cells are sqrt(2) maximum spacings wide, so a neighbour within the maximum
+                // spacing lies in the cell above or below (left or right of) one this piece visits.
+                const long y_lo = along_x ? std::max(0L, cy - 1) : cy;
+                const long y_hi = along_x ? std::min(grid.ny - 1, cy + 1) : cy;
+                const long x_lo = along_x ? cx : std::max(0L, cx - 1);
+                const long x_hi = along_x ? cx : std::min(grid.nx - 1, cx + 1);
+                for (long y = y_lo; y <= y_hi; ++y) {
+                    for (long x = x_lo; x <= x_hi; ++x) {
                         // a cell lists its pieces in increasing order: start after i
                         const auto cell = static_cast<std::size_t>(y * grid.nx + x);
                         const auto* first = grid.items.data() + grid.start[cell];
