@@ -1,8 +1,10 @@
 // `roadfuse validate`: runs the MPS solver's verification cases against analytic solutions
 // and experiments, prints metric, error, tolerance and pass/fail per case, and writes each
 // case's raw series as CSV with --out.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "cli/commands.hpp"
@@ -36,8 +38,10 @@ std::string write_series(const ValidateOptions& o, const mps::CaseResult& r) {
 }
 
 nlohmann::json case_json(const mps::CaseResult& r, const std::string& csv) {
-    nlohmann::json j = {{"name", r.name},         {"metric", r.metric},
-                        {"error", r.error},       {"tolerance", r.tolerance},
+    nlohmann::json j = {{"name", r.name},
+                        {"metric", r.metric},
+                        {"error", std::isfinite(r.error) ? nlohmann::json(r.error) : nlohmann::json()},
+                        {"tolerance", r.tolerance},
                         {"passed", r.passed},     {"particles", r.particles},
                         {"steps", r.steps},       {"wall_s", r.wall_s},
                         {"detail", r.detail}};
@@ -64,8 +68,18 @@ int run_validate(const ValidateOptions& o) {
     std::vector<mps::CaseResult> results;
     std::vector<std::string> files;
     for (const auto& n : names) {
-        results.push_back(mps::run_case(n, co));
-        files.push_back(write_series(o, results.back()));
+        try {
+            results.push_back(mps::run_case(n, co));
+            files.push_back(write_series(o, results.back()));
+        } catch (const NumericalError& e) {  // report the failure, run the other cases
+            mps::CaseResult r;
+            r.name = n;
+            r.metric = "solver failed";
+            r.error = std::numeric_limits<double>::infinity();
+            r.detail = std::string("numerical failure: ") + e.what();
+            results.push_back(r);
+            files.emplace_back();
+        }
     }
     bool all = true;
     for (const auto& r : results) all = all && r.passed;
