@@ -31,6 +31,7 @@ struct PhotoSettings {
     std::optional<double> scale_bar_um;
     int roads = 0;
     std::optional<double> spacing_mm;
+    std::optional<imaging::Contrast> contrast;
 };
 
 struct PhotoResult {
@@ -98,6 +99,7 @@ PhotoResult measure_photo(const std::string& path, const PhotoSettings& s) {
     r.scale = resolve_scale(path, r.bar, s, r.warnings);
     imaging::SegmentOptions opt;
     opt.expected_roads = s.roads;
+    opt.contrast = s.contrast;
     if (r.bar) {
         const auto& b = r.bar->box;
         opt.exclude.push_back({b.x0 - 3, b.y0 - 3, b.x1 + 3, b.y1 + 3});
@@ -334,7 +336,10 @@ void print_photo(const PhotoResult& r, const calibration::Result& res) {
 }
 
 PhotoSettings settings_of(const PhotoOptions& o) {
-    return {o.um_per_px, o.scale_bar_um, o.roads, o.spacing_mm};
+    PhotoSettings s{o.um_per_px, o.scale_bar_um, o.roads, o.spacing_mm, std::nullopt};
+    if (o.contrast == "bright") s.contrast = imaging::Contrast::bright_road;
+    if (o.contrast == "dark") s.contrast = imaging::Contrast::dark_road;
+    return s;
 }
 
 std::optional<double> commanded_of(const PhotoFeed& f) {
@@ -538,6 +543,11 @@ void add_photo_options(CLI::App& cmd, PhotoOptions& o) {
     u->excludes(b);
     cmd.add_option("--roads", o.roads, "Roads in the section (default: as found; 2 for a fused pair)")
         ->check(CLI::Range(1, 2));
+    cmd.add_option("--contrast", o.contrast,
+                   "auto, bright (road brighter than the resin) or dark; auto: the resin is what "
+                   "holds most of the image border")
+        ->check(CLI::IsMember({"auto", "bright", "dark"}))
+        ->capture_default_str();
     cmd.add_option("--spacing", o.spacing_mm, "Centre spacing of a fused road pair, mm");
     cmd.add_option("--feeds", o.feeds,
                    "Batch table: photo, speed_mm_s [, commanded_area_mm2 | e_per_mm, "

@@ -149,11 +149,12 @@ struct Binarised {
     double cnr;
 };
 
-Binarised binarise(const cv::Mat& raw_norm, const cv::Mat& smooth) {
+Binarised binarise(const cv::Mat& raw_norm, const cv::Mat& smooth, std::optional<Contrast> given) {
     Binarised out;
     const cv::Mat bright = otsu_bright(smooth);
     // The resin surrounds the section: the class that holds most of the image border.
-    const bool bright_is_road = border_fraction(bright) < 0.5;
+    const bool bright_is_road =
+        given ? *given == Contrast::bright_road : border_fraction(bright) < 0.5;
     out.contrast = bright_is_road ? Contrast::bright_road : Contrast::dark_road;
     cv::Mat road = bright_is_road ? bright : ~bright;
     Levels lv{};
@@ -261,7 +262,7 @@ Segmentation segment_roads(const GreyImage& image, const SegmentOptions& options
     const cv::Mat scaled_lo = cv::max(scaled, 0.0);
     const cv::Mat smooth = cv::min(scaled_lo, 1.0);
     const cv::Mat raw_norm = (raw - lo) / (hi - lo);
-    Binarised bin = binarise(raw_norm, smooth);
+    Binarised bin = binarise(raw_norm, smooth, options.contrast);
     for (const auto& b : options.exclude)
         bin.road(cv::Rect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0) &
                  cv::Rect(0, 0, raw.cols, raw.rows))

@@ -4,6 +4,7 @@
 // Gaussian), flattening of uneven light (smooth resin and road level surfaces fitted by least
 // squares, thresholded halfway between them after a first Otsu split), morphology, contours
 // with their holes (voids). Plain types: OpenCV stays inside this module.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ const char* to_string(Contrast c);
 
 struct SegmentOptions {
     int expected_roads = 0;            ///< 0: decide from the photo; else take this many
+    std::optional<Contrast> contrast;  ///< empty: the resin is what holds most of the border
     std::vector<PixelBox> exclude;     ///< regions to ignore (a scale bar and its label)
 };
 

@@ -159,6 +159,22 @@ TEST(CalibratePhotoCli, WarnsWhenTheRoadTouchesTheBorder) {
     EXPECT_NE(r.out.find("ejection speed"), std::string::npos);
 }
 
+TEST(CalibratePhotoCli, ContrastOptionForACloseUp) {
+    // The road runs off three edges: only --contrast tells road from resin.
+    Photo p;
+    p.roads.push_back({240, 100, 1200, 300});
+    const fs::path img = scratch("closeup.pgm");
+    p.write_pgm(img.string());
+    const auto r = run_cli("calibrate --photo " + img.string() +
+                           " --um-per-px 2 --speed 18 --contrast bright --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["contrast"], "bright_road");
+    EXPECT_NEAR(j["area_mm2"].get<double>(), 480 * 250 * 4e-6, 0.02 * 480 * 250 * 4e-6);
+    EXPECT_NE(r.err.find("border"), std::string::npos);
+    EXPECT_EQ(run_cli("calibrate --photo " + img.string() + " --um-per-px 2 --speed 18 --contrast grey").exit_code, 2);
+}
+
 TEST(CalibratePhotoCli, BadInputsExit2WithAClearMessage) {
     const fs::path empty = scratch("empty.png"), junk = scratch("junk.tif"), flat = scratch("flat.pgm");
     { std::ofstream(empty.string()); }

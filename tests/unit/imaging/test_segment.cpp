@@ -213,3 +213,18 @@ TEST(Image, LoadErrorsNameTheFile) {
     fs::remove(empty);
     fs::remove(junk);
 }
+
+TEST(Segment, GivenContrastWhenTheRoadFillsMostOfTheBorder) {
+    // A close-up: the road runs off the left, right and top edges, so the border cannot tell
+    // road from resin; the visible road is the 640 x 270 px band above y = 270.
+    Micrograph m;
+    m.roads.push_back({320, 120, 900, 300, 20});
+    imaging::SegmentOptions opt;
+    opt.contrast = imaging::Contrast::bright_road;
+    const auto seg = imaging::segment_roads(test::to_grey(test::render(m)), opt);
+    EXPECT_EQ(seg.contrast, imaging::Contrast::bright_road);
+    ASSERT_EQ(seg.roads.size(), 1u);
+    EXPECT_NEAR(seg.roads[0].area_px, 640.0 * 270.0, 0.02 * 640 * 270);
+    EXPECT_NEAR(seg.roads[0].height_px(), 270, 2);
+    EXPECT_TRUE(seg.roads[0].touches_border);
+}
