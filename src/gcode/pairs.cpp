@@ -16,6 +16,9 @@
 namespace roadfuse::gcode {
 namespace {
 
+/// sqrt(dx^2 + dy^2): coordinates are bounded (|x| <= 10 m), so no overflow guard is needed.
+inline double norm2(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }
+
 constexpr double kMergeDeviation = 5e-6;  ///< m
 constexpr std::size_t kMaxPieceVertices = 64;
 
@@ -37,8 +40,8 @@ struct PiecePair {
 };
 
 double dist_to_line(double px, double py, double ax, double ay, double bx, double by) {
-    const double dx = bx - ax, dy = by - ay, l = std::hypot(dx, dy);
-    if (l < 1e-12) return std::hypot(px - ax, py - ay);
+    const double dx = bx - ax, dy = by - ay, l = norm2(dx, dy);
+    if (l < 1e-12) return norm2(px - ax, py - ay);
     return std::fabs((px - ax) * dy - (py - ay) * dx) / l;
 }
 
@@ -74,7 +77,7 @@ void road_pieces(const Analysis& a, std::uint32_t road_index, std::vector<Piece>
         }
         const Segment& last = segs[j - 1];
         const double chord =
-            std::hypot(static_cast<double>(last.x1) - s0.x0, static_cast<double>(last.y1) - s0.y0);
+            norm2(static_cast<double>(last.x1) - s0.x0, static_cast<double>(last.y1) - s0.y0);
         if (chord > 1e-9 && len > 0)
             out.push_back({s0.x0, s0.y0, last.x1, last.y1, chord, s0.t_start_s, t_end, area / len,
                            speed / len, width / len, road_index, seq++,
@@ -312,6 +315,7 @@ std::vector<Pair> find_pairs(const Analysis& a, const Options& o) {
                      o.max_spacing_m.value_or(2 * nozzle)};
     const double min_overlap = o.min_overlap_m.value_or(nozzle);
     std::vector<Pair> out;
+    out.reserve(a.segments.size() / 6 + 16);
     std::vector<Piece> pieces;
     std::vector<std::array<double, 2>> verts;
     std::vector<PiecePair> pps;

@@ -10,8 +10,11 @@
 
 namespace roadfuse::gcode {
 
+/// sqrt(dx^2 + dy^2): coordinates are bounded (|x| <= 10 m), so no overflow guard is needed.
+inline double norm2(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }
+
 double Segment::length_m() const {
-    return std::hypot(static_cast<double>(x1) - x0, static_cast<double>(y1) - y0);
+    return norm2(static_cast<double>(x1) - x0, static_cast<double>(y1) - y0);
 }
 
 namespace {
@@ -157,10 +160,10 @@ void RoadBuilder::on_comment(std::string_view t, long line) {
 }
 
 void RoadBuilder::on_move(const Move& m) {
-    double len = std::hypot(m.x1 - m.x0, m.y1 - m.y0);
+    double len = norm2(m.x1 - m.x0, m.y1 - m.y0);
     double sweep = 0, radius = 0;
     if (m.kind != MoveKind::Linear) {
-        radius = std::hypot(m.x0 - m.cx, m.y0 - m.cy);
+        radius = norm2(m.x0 - m.cx, m.y0 - m.cy);
         const double a0 = std::atan2(m.y0 - m.cy, m.x0 - m.cx);
         const double a1 = std::atan2(m.y1 - m.cy, m.x1 - m.cx);
         sweep = m.kind == MoveKind::ArcCcw ? a1 - a0 : a0 - a1;
@@ -169,7 +172,7 @@ void RoadBuilder::on_move(const Move& m) {
         len = sweep * radius;
     }
     const double dz = m.z1 - m.z0;
-    const double path = len > kTiny ? std::hypot(len, dz) : std::fabs(dz);
+    const double path = len > kTiny ? norm2(len, dz) : std::fabs(dz);
     double dt = 0;
     if (m.feed_m_s > 0) {
         const double e_len = m.volumetric ? 0.0 : std::fabs(m.de);
@@ -253,7 +256,7 @@ void RoadBuilder::extrude(const Move& m, double len, double dt) {
     if (m.kind == MoveKind::Linear) {
         add_segment(m.x0, m.y0, m.x1, m.y1, m.z1, ratio, t_, m.feed_m_s, m.line);
     } else {
-        const double r = std::hypot(m.x0 - m.cx, m.y0 - m.cy);
+        const double r = norm2(m.x0 - m.cx, m.y0 - m.cy);
         double sweep = len / r;
         const double step = r > kChordError ? 2 * std::acos(1 - kChordError / r) : sweep;
         const int n = static_cast<int>(std::clamp(std::ceil(sweep / step), 1.0, 200000.0));
