@@ -22,15 +22,20 @@ struct Reader::Words {
 
 namespace {
 
-constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                             1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                             1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-constexpr double kAbsurdMm = 1e4;      ///< |X|, |Y|, |Z| beyond 10 m are refused
-constexpr double kAbsurdEMm = 1e9;     ///< |E| beyond 1000 km of filament is refused
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr double kAbsurdMm = 1e4;   ///< |X|, |Y|, |Z| beyond 10 m are refused
+constexpr double kAbsurdEMm = 1e9;  ///< |E| beyond 1000 km of filament is refused
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-char upper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 32) : c; }
-bool is_alpha(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+bool is_digit(char c) {
+    return c >= '0' && c <= '9';
+}
+char upper(char c) {
+    return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 32) : c;
+}
+bool is_alpha(char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
+}
 
 /// Parses [+-]digits[.digits] at p (no exponent: 'E' is an axis in G-code).
 /// Returns the end of the number, or p when there is none.
@@ -87,9 +92,25 @@ bool starts_with_nocase(const char* p, const char* end, const char* word) {
 
 bool is_text_command(int code) {
     switch (code) {
-        case 16: case 23: case 28: case 30: case 32: case 33: case 36: case 117: case 118:
-        case 291: case 292: case 486: case 550: case 551: case 552: case 587: case 588:
-        case 589: case 929:
+        case 16:
+        case 23:
+        case 28:
+        case 30:
+        case 32:
+        case 33:
+        case 36:
+        case 117:
+        case 118:
+        case 291:
+        case 292:
+        case 486:
+        case 550:
+        case 551:
+        case 552:
+        case 587:
+        case 588:
+        case 589:
+        case 929:
             return true;
         default:
             return false;
@@ -126,17 +147,19 @@ void Reader::feed_line(std::string_view line, long line_no) {
                             line_no);
         return;
     }
-    const char* semi = static_cast<const char*>(std::memchr(p, ';', static_cast<std::size_t>(end - p)));
+    const char* semi =
+        static_cast<const char*>(std::memchr(p, ';', static_cast<std::size_t>(end - p)));
     const char* code_end = semi ? semi : end;
     // Checksum: "N123 G1 X1 *71" (XOR of every byte before '*').
-    if (const char* star = static_cast<const char*>(
-            std::memchr(p, '*', static_cast<std::size_t>(code_end - p)))) {
+    if (const char* star =
+            static_cast<const char*>(std::memchr(p, '*', static_cast<std::size_t>(code_end - p)))) {
         ++stats_.checksummed;
         unsigned sum = 0;
         for (const char* c = p; c < star; ++c) sum ^= static_cast<unsigned char>(*c);
         double given = -1;
         const char* after = parse_number(star + 1, code_end, given);
-        if (after == star + 1 || !(given >= 0 && given < 256) || static_cast<unsigned>(given) != sum)
+        if (after == star + 1 || !(given >= 0 && given < 256) ||
+            static_cast<unsigned>(given) != sum)
             warn(line_no, "checksum mismatch (computed " + std::to_string(sum) + ")");
         code_end = star;
     }
@@ -183,7 +206,10 @@ bool read_words(std::string_view rest, Reader::Words& w, char& bad_key, std::str
     const char* end = p + rest.size();
     while (p < end) {
         const char c = *p;
-        if (c == ' ' || c == '\t') { ++p; continue; }
+        if (c == ' ' || c == '\t') {
+            ++p;
+            continue;
+        }
         if (c == '(') {  // (comment)
             while (p < end && *p != ')') ++p;
             if (p < end) ++p;
@@ -264,48 +290,82 @@ void Reader::command(char letter, int code, std::string_view rest, long line_no)
             error(line_no, static_cast<char>('A' + k), "(out of range)", "not a finite number");
     }
     if (letter == 'G') {
-        switch (code) {
-            case 0: case 1: case 2: case 3: motion(code, w, line_no); return;
-            case 4: {
-                const double s = w.num('S') ? w['S'] : w.num('P') ? w['P'] * 1e-3 : 0.0;
-                if (s < 0 || s > 1e6) {
-                    warn(line_no, "dwell time out of range; ignored");
-                    return;
-                }
-                handler_.on_dwell(s, line_no);
-                return;
-            }
-            case 10: case 11:
-                if (w.is('P') || w.is('L') || w.is('R') || w.is('S')) {
-                    ++stats_.other_codes;  // RepRapFirmware tool offsets and temperatures
-                    return;
-                }
-                if (code == 10) ++stats_.firmware_retracts;
-                handler_.on_firmware_retract(code == 10, line_no);
-                return;
-            case 17: case 18: case 19: plane_ = code; return;
-            case 20: unit_mm_ = 25.4; return;
-            case 21: unit_mm_ = 1.0; return;
-            case 28: {
-                const bool all = !(w.is('X') || w.is('Y') || w.is('Z'));
-                if (all || w.is('X')) pos_[0] = 0;
-                if (all || w.is('Y')) pos_[1] = 0;
-                if (all || w.is('Z')) pos_[2] = 0;
-                return;
-            }
-            case 90: xyz_relative_ = false; return;
-            case 91: xyz_relative_ = true; return;
-            case 92: set_position(w); return;
-            default: return;
-        }
+        g_command(code, w, line_no);
+    } else {
+        m_command(code, w, line_no);
     }
+}
+
+void Reader::g_command(int code, const Words& w, long line_no) {
     switch (code) {
-        case 82: e_mode_ = 0; return;
-        case 83: e_mode_ = 1; return;
+        case 0:
+        case 1:
+        case 2:
+        case 3:
+            motion(code, w, line_no);
+            return;
+        case 4: {
+            const double s = w.num('S') ? w['S'] : w.num('P') ? w['P'] * 1e-3 : 0.0;
+            if (s < 0 || s > 1e6) {
+                warn(line_no, "dwell time out of range; ignored");
+                return;
+            }
+            handler_.on_dwell(s, line_no);
+            return;
+        }
+        case 10:
+        case 11:
+            if (w.is('P') || w.is('L') || w.is('R') || w.is('S')) {
+                ++stats_.other_codes;  // RepRapFirmware tool offsets and temperatures
+                return;
+            }
+            if (code == 10) ++stats_.firmware_retracts;
+            handler_.on_firmware_retract(code == 10, line_no);
+            return;
+        case 17:
+        case 18:
+        case 19:
+            plane_ = code;
+            return;
+        case 20:
+            unit_mm_ = 25.4;
+            return;
+        case 21:
+            unit_mm_ = 1.0;
+            return;
+        case 28: {
+            const bool all = !(w.is('X') || w.is('Y') || w.is('Z'));
+            if (all || w.is('X')) pos_[0] = 0;
+            if (all || w.is('Y')) pos_[1] = 0;
+            if (all || w.is('Z')) pos_[2] = 0;
+            return;
+        }
+        case 90:
+            xyz_relative_ = false;
+            return;
+        case 91:
+            xyz_relative_ = true;
+            return;
+        case 92:
+            set_position(w);
+            return;
+        default:
+            return;
+    }
+}
+
+void Reader::m_command(int code, const Words& w, long line_no) {
+    switch (code) {
+        case 82:
+            e_mode_ = 0;
+            return;
+        case 83:
+            e_mode_ = 1;
+            return;
         case 200:
             if (w.num('D')) {
-                if (w['D'] < 0 || w['D'] > 100) error(line_no, 'D', std::to_string(w['D']),
-                                                      "filament diameter out of range");
+                if (w['D'] < 0 || w['D'] > 100)
+                    error(line_no, 'D', std::to_string(w['D']), "filament diameter out of range");
                 filament_mm_ = w['D'] * unit_mm_;
             }
             return;
@@ -324,7 +384,8 @@ void Reader::command(char letter, int code, std::string_view rest, long line_no)
             flow_[t] = s / 100.0;
             return;
         }
-        default: return;
+        default:
+            return;
     }
 }
 
@@ -332,8 +393,10 @@ void Reader::set_position(const Words& w) {
     const bool any = w.is('X') || w.is('Y') || w.is('Z') || w.is('E');
     const char axes[4] = {'X', 'Y', 'Z', 'E'};
     for (int a = 0; a < 4; ++a) {
-        if (!any) pos_[a] = 0;
-        else if (w.is(axes[a])) pos_[a] = w.num(axes[a]) ? w[axes[a]] * unit_mm_ : 0.0;
+        if (!any)
+            pos_[a] = 0;
+        else if (w.is(axes[a]))
+            pos_[a] = w.num(axes[a]) ? w[axes[a]] * unit_mm_ : 0.0;
     }
 }
 
@@ -405,12 +468,13 @@ void Reader::arc(Move& m, int code, const Words& w, long line_no) {
             return;
         }
         if (std::fabs(r0 - r1) > std::max(0.01, 0.01 * r0))
-            warn(line_no, "arc end is not on the circle (radius " + std::to_string(r0) +
-                              " vs " + std::to_string(r1) + " mm)");
+            warn(line_no, "arc end is not on the circle (radius " + std::to_string(r0) + " vs " +
+                              std::to_string(r1) + " mm)");
     } else if (w.num('R')) {
         const double r = w['R'] * unit_mm_, dx = ex - sx, dy = ey - sy, d = std::hypot(dx, dy);
         if (d < 1e-9 || std::fabs(r) < 1e-9) {
-            warn(line_no, "R-form arc with coincident ends or zero radius; read as a straight move");
+            warn(line_no,
+                 "R-form arc with coincident ends or zero radius; read as a straight move");
             return;
         }
         const double h2 = (r - 0.5 * d) * (r + 0.5 * d);
@@ -438,8 +502,8 @@ ParseStats read_text(std::string_view text, Handler& handler, const std::string&
     std::size_t pos = 0;
     while (pos < text.size()) {
         const void* nl = std::memchr(text.data() + pos, '\n', text.size() - pos);
-        const std::size_t e = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - text.data())
-                                 : text.size();
+        const std::size_t e =
+            nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) : text.size();
         r.feed_line(text.substr(pos, e - pos), ++line_no);
         pos = e + 1;
     }

@@ -85,6 +85,8 @@ public:
 
 private:
     void command(char letter, int code, std::string_view rest, long line_no);
+    void g_command(int code, const Words& w, long line_no);
+    void m_command(int code, const Words& w, long line_no);
     void motion(int code, const Words& w, long line_no);
     void arc(Move& m, int code, const Words& w, long line_no);
     void set_position(const Words& w);
