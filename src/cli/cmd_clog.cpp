@@ -1,6 +1,7 @@
 // `roadfuse clog`: nozzle clogging by fibre bridging (the seed document's second study),
 // Tier A (crowding / rod-jamming criterion) or Tier B (overdamped rigid-rod simulation).
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -9,7 +10,9 @@
 
 #include "clog/crowding.hpp"
 #include "clog/nozzle.hpp"
+#include "clog/histogram_png.hpp"
 #include "clog/paper_cells.hpp"
+#include "clog/tier_b.hpp"
 #include "cli/commands.hpp"
 #include "cli/output.hpp"
 #include "core/error.hpp"
@@ -107,6 +110,100 @@ void print_inputs(const Inputs& in) {
               << (in.nozzle.insert.empty() ? "" : ", with insert") << "\n";
 }
 
+clog::TierBConfig tier_b_config(const Inputs& in, const ClogOptions& o) {
+    clog::TierBConfig c;
+    c.fibre = in.fibre;
+    c.nozzle = in.nozzle;
+    c.flow_rate_m3_s = in.flow_rate_m3_s;
+    c.seeds = o.seeds;
+    return c;
+}
+
+const char* kBins[4] = {"0-15", "15-30", "30-45", "45-90"};
+
+nlohmann::json tier_b_json(const clog::TierBResult& b) {
+    nlohmann::json hist = nlohmann::json::object();
+    for (int k = 0; k < 4; ++k) hist[kBins[k]] = b.orientation[k];
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& r : b.runs)
+        runs.push_back({{"seed", r.seed},
+                        {"outflow_ratio", r.outflow_ratio},
+                        {"clogged", r.clogged},
+                        {"fibres_passed", r.fibres_passed},
+                        {"steps", r.steps},
+                        {"simulated_s", r.simulated_s},
+                        {"wall_s", r.wall_s}});
+    return {{"verdict", clog::to_string(b.verdict)},
+            {"outflow_ratio", b.outflow_ratio},
+            {"velocity_ratio", b.velocity_ratio},
+            {"mean_fibre_speed_mm_s", b.mean_fibre_speed_m_s * 1e3},
+            {"paper_criterion", b.paper_criterion_clog ? "clog" : "flow"},
+            {"hazard_per_fibre", b.hazard},
+            {"fibres_passed", b.fibres_passed},
+            {"clogged_runs", b.clogged_runs},
+            {"fibres", b.fibres},
+            {"steps", b.steps},
+            {"max_overlap_per_d", b.max_overlap_rel},
+            {"rate_limited_share", b.rate_limited_share},
+            {"orientation_histogram", hist},
+            {"runs", runs}};
+}
+
+void print_tier_b(const clog::TierBResult& b) {
+    std::cout << "outflow ratio      " << fixed(b.outflow_ratio, 3)
+              << "  (fibres out / nominal flux phi Q / v_fibre)\n"
+              << "velocity ratio     " << fixed(b.velocity_ratio, 3) << "  (mean fibre / fluid speed)\n"
+              << "mean fibre speed   " << fixed(b.mean_fibre_speed_m_s * 1e3, 3)
+              << " mm/s  (document's criterion: " << (b.paper_criterion_clog ? "clog" : "flow")
+              << ")\n"
+              << "hazard             " << b.hazard << " clogs per fibre passed (" << b.clogged_runs
+              << " of " << b.runs.size() << " seeds clogged, " << b.fibres_passed
+              << " fibres passed)\n"
+              << "simulation         " << b.fibres << " fibres, " << b.steps << " steps, "
+              << fixed(b.wall_s, 1) << " s, worst overlap " << fixed(b.max_overlap_rel * 100, 1)
+              << " % of d\n"
+              << "orientation in the shrinking zone (deg from axis):";
+    for (int k = 0; k < 4; ++k) std::cout << "  " << kBins[k] << " " << fixed(100 * b.orientation[k], 1) << " %";
+    std::cout << "\n";
+}
+
+std::string write_png(const ClogOptions& o, const Inputs& in, const clog::TierBResult& b) {
+    if (o.out.empty()) return "";
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec) throw InputError({o.out, std::nullopt, "--out"}, "cannot create directory: " + ec.message());
+    const std::string path = (std::filesystem::path(o.out) / "clog-orientation.png").string();
+    std::ostringstream title;
+    title << "fibre orientation, L " << fixed(in.fibre.length_m * 1e3, 2) << " mm, V_f "
+          << fixed(in.fibre.volume_fraction * 100, 2) << " %: " << clog::to_string(b.verdict);
+    clog::write_orientation_png(b.orientation, title.str(), path);
+    return path;
+}
+
+int run_tier_b(const ClogOptions& o, const Inputs& in) {
+    const auto a = clog::assess_tier_a(in.fibre, in.nozzle);
+    const auto b = clog::run_tier_b(tier_b_config(in, o));
+    const std::string png = write_png(o, in, b);
+    if (o.json) {
+        nlohmann::json j = json_envelope();
+        j["tier"] = "B";
+        j.update(tier_a_json(a));
+        j["tier_a_verdict"] = clog::to_string(a.verdict);
+        j.update(tier_b_json(b));
+        j["wall_s"] = b.wall_s;
+        if (!png.empty()) j["orientation_png"] = png;
+        print_json(j);
+        return kOk;
+    }
+    print_inputs(in);
+    print_tier_a(a);
+    print_tier_b(b);
+    if (!png.empty()) std::cout << "histogram written to " << png << "\n";
+    std::cout << "verdict            " << clog::to_string(b.verdict) << "  (tier B; tier A says "
+              << clog::to_string(a.verdict) << ")\n";
+    return kOk;
+}
+
 int run_sweep(const ClogOptions& o, const Inputs& base) {
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::json cells = nlohmann::json::array();
@@ -117,21 +214,27 @@ int run_sweep(const ClogOptions& o, const Inputs& base) {
         f.length_m = c.length_m;
         f.volume_fraction = c.volume_fraction;
         const auto a = clog::assess_tier_a(f, base.nozzle);
-        const bool predicted = a.verdict != clog::Verdict::flow;
+        clog::Verdict v = a.verdict;
+        if (o.tier == "B") {
+            Inputs cell = base;
+            cell.fibre = f;
+            v = clog::run_tier_b(tier_b_config(cell, o)).verdict;
+        }
+        const bool predicted = v != clog::Verdict::flow;
         const bool ok = predicted == c.bridging;
         agree += ok;
         safe_misses += (!ok && predicted);
         const std::string paper = c.bridging ? "bridging" : "none";
         cells.push_back({{"fibre_length_mm", c.length_m * 1e3},
                          {"fibre_fraction", c.volume_fraction},
-                         {"verdict", clog::to_string(a.verdict)},
+                         {"verdict", clog::to_string(v)},
                          {"paper_verdict", c.bridging ? "clog" : "flow"},
                          {"crowding", a.crowding},
                          {"contact_number", a.contact_number},
                          {"tent_number", a.tent_number}});
         t.add_row({fixed(c.length_m * 1e3, 2), fixed(c.volume_fraction * 100.0, 2),
                    fixed(a.crowding, 2), fixed(a.contact_number, 2), fixed(a.tent_number, 2),
-                   clog::to_string(a.verdict), paper, ok ? "yes" : (predicted ? "safe" : "NO")});
+                   clog::to_string(v), paper, ok ? "yes" : (predicted ? "safe" : "NO")});
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -155,6 +258,7 @@ int run_sweep(const ClogOptions& o, const Inputs& base) {
 int run_clog(const ClogOptions& o) {
     const Inputs in = resolve(o);
     if (o.sweep) return run_sweep(o, in);
+    if (o.tier == "B") return run_tier_b(o, in);
     const auto t0 = std::chrono::steady_clock::now();
     const auto a = clog::assess_tier_a(in.fibre, in.nozzle);
     const double wall =

@@ -35,7 +35,7 @@ struct ContactParams {
     double friction_rod = 0.3;   ///< Coulomb coefficient fibre-fibre (estimate)
     double friction_wall = 0.3;  ///< fibre-wall (estimate)
     double tolerance = 0.02;     ///< overlap tolerance, fraction of d
-    int max_sweeps = 60;
+    int max_sweeps = 30;
     double margin = 1.0;  ///< candidate-list margin, fraction of d
 };
 

@@ -23,9 +23,9 @@ struct TierBConfig {
     double viscosity_pa_s = 120.0;      ///< cancels out of the verdict (kept for forces)
     std::uint64_t seed = 1;
     int seeds = 1;
-    double zone_lengths = 1.0;    ///< zone top where R = R_outlet + zone_lengths x L (<= bore)
-    double flushes = 3.0;         ///< simulated time in zone volumes passed at Q
-    double warmup_flushes = 1.0;  ///< not counted in the outflow
+    double zone_lengths = 0.5;    ///< zone top where R = R_outlet + zone_lengths x L (<= bore)
+    double flushes = 2.0;         ///< simulated time in zone volumes passed at Q
+    double warmup_flushes = 0.5;  ///< not counted in the outflow
     double step_fraction = 0.4;   ///< largest rod-point displacement per step, fraction of d
     double feed_a_zz = 0.9;
     ContactParams contacts;

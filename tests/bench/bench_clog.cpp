@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--json") json = true;
-        else if (a == "--quick") base.flushes = 1.5;
+        else if (a == "--quick") base.flushes = 1.0;
         else if (a == "--seeds" && i + 1 < argc) base.seeds = std::stoi(argv[++i]);
         else if (a == "--flushes" && i + 1 < argc) base.flushes = std::stod(argv[++i]);
         else if (a == "--zone" && i + 1 < argc) base.zone_lengths = std::stod(argv[++i]);
