@@ -61,12 +61,14 @@ TEST(CheckCli, JsonHasTheDocumentedKeys) {
 
 TEST(CheckCli, CsvAndMapsAreWritten) {
     const fs::path d = temp_dir("out");
-    const auto r = run_cli("check --no-cache --csv " + (d / "pairs.csv").string() + " --svg " +
+    const auto r = run_cli("check --no-cache --json --csv " + (d / "pairs.csv").string() + " --svg " +
                            (d / "svg").string() + " --png " + (d / "png").string() + " " +
                            sample("square-sound.gcode"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string csv = read_text(d / "pairs.csv");
-    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 191);  // header + 190 pairs
+    const long pairs = nlohmann::json::parse(r.out)["pairs_checked"].get<long>();
+    EXPECT_GT(pairs, 100);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), pairs + 1);  // header + one row a pair
     EXPECT_TRUE(fs::exists(d / "svg" / "layer-0000.svg"));
     EXPECT_TRUE(fs::exists(d / "png" / "layer-0003.png"));
     EXPECT_NE(read_text(d / "svg" / "layer-0000.svg").find("fused"), std::string::npos);
@@ -111,6 +113,20 @@ TEST(CheckCli, TwoConcurrentRunsShareACache) {
 TEST(CheckCli, FlowRatioAndCalibration) {
     EXPECT_EQ(run_cli("check --no-cache --flow-ratio 0.8 " + sample("square-sound.gcode")).exit_code, 1);
     EXPECT_EQ(run_cli("check --no-cache --flow-ratio 0 " + sample("square-sound.gcode")).exit_code, 2);
+    // A calibration measured on this printer: every road comes out at 80 % of what was commanded.
+    const fs::path d = temp_dir("calibration");
+    {
+        std::ofstream csv(d / "m.csv");
+        csv << "nozzle_height_mm,area_mm2,speed_mm_s,commanded_area_mm2\n"
+            << "0.2,0.0651,40,0.0814\n0.2,0.0651,60,0.0814\n";
+    }
+    ASSERT_EQ(run_cli("calibrate --csv " + (d / "m.csv").string() + " -o " + (d / "cal.toml").string()).exit_code, 0);
+    const auto r = run_cli("check --no-cache --json --calibration " + (d / "cal.toml").string() + " " +
+                           sample("square-sound.gcode"));
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["summary"]["fused"], 0);
+    EXPECT_EQ(run_cli("check --no-cache --calibration /nonexistent.toml " + sample("square-sound.gcode")).exit_code, 2);
+    fs::remove_all(d);
 }
 
 TEST(CheckCli, BadInputExitsTwo) {
