@@ -32,12 +32,11 @@ fs::path concatenated_corpus(const fs::path& corpus, const fs::path& out) {
     std::sort(files.begin(), files.end());
     std::ofstream o(out, std::ios::binary);
     std::uintmax_t total = 0;
-    while (total < 25u * 1000 * 1000) {
-        for (const auto& f : files) {
-            std::ifstream in(f, std::ios::binary);
-            o << in.rdbuf() << "\n";
-            total += fs::file_size(f) + 1;
-        }
+    for (std::size_t i = 0; total < 25u * 1000 * 1000; ++i) {  // whole files, cyclically
+        const fs::path& f = files[i % files.size()];
+        std::ifstream in(f, std::ios::binary);
+        o << in.rdbuf() << "\n";
+        total += fs::file_size(f) + 1;
     }
     return out;
 }
@@ -64,7 +63,7 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     for (const auto& [file, label] :
          std::vector<std::pair<fs::path, std::string>>{{corpus / "prusaslicer-2.6.1-benchy-0.3mm.gcode", "benchy (2.0 MB)"},
-                                                       {big, "corpus x n (" + std::to_string(fs::file_size(big) / 1000000) + " MB)"}}) {
+                                                       {big, "corpus (" + std::to_string(fs::file_size(big) / 1000000) + " MB)"}}) {
         const fs::path cache = tmp / ("cache-" + std::to_string(rows.size()));
         rows.push_back(run(file, label, cache, false));
         rows.push_back(run(file, label, cache, true));
