@@ -79,3 +79,27 @@ TEST(CliClog, InsertFileErrorsNameFileAndLine) {
 
 }  // namespace
 }  // namespace roadfuse::test
+
+namespace roadfuse::test {
+namespace {
+
+TEST(CliClog, TierBWritesTheOrientationHistogramPng) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("roadfuse-clog-" + std::to_string(::getpid()));
+    const auto r = run_cli("clog --tier B --json --out " + dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["tier"], "B");
+    for (const char* k : {"outflow_ratio", "velocity_ratio", "wall_s", "hazard_per_fibre",
+                          "crowding", "contact_number", "tent_number"})
+        EXPECT_TRUE(j[k].is_number()) << k;
+    EXPECT_EQ(j["verdict"], "flow");  // Onyx's own fibres pass the document's nozzle
+    EXPECT_EQ(j["orientation_histogram"].size(), 4u);
+    const std::string png = read_text(dir / "clog-orientation.png");
+    ASSERT_GT(png.size(), 8u);
+    EXPECT_EQ(png.substr(1, 3), "PNG");
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace roadfuse::test
