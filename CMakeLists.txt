@@ -16,6 +16,14 @@ option(ROADFUSE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Rebuilds of unchanged sources come from ccache when it is installed; paths are hashed
+# relative to the checkout, so another clone of the same sources hits the same entries.
+find_program(ROADFUSE_CCACHE ccache)
+if(ROADFUSE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_NOHASHDIR=1 ${ROADFUSE_CCACHE})
+endif()
+
 include(cmake/warnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
