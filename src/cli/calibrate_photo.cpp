@@ -52,15 +52,6 @@ struct PhotoResult {
     double area_per_road_mm2() const { return total_area_mm2() / roads_printed; }
 };
 
-double checked_positive(double v, const std::string& what, const SourceLocation& where = {}) {
-    if (!std::isfinite(v) || v <= 0.0) {
-        std::ostringstream s;
-        s << what << " " << v << ": must be a positive finite number";
-        throw InputError(where, s.str());
-    }
-    return v;
-}
-
 std::string num(double v, int digits) { return fixed(v, digits); }
 
 imaging::PixelSize resolve_scale(const std::string& path, const std::optional<imaging::ScaleBar>& bar,

@@ -32,12 +32,7 @@ struct CalibrateOptions {
 
 double positive(const std::optional<double>& v, const char* option) {
     if (!v) throw InputError(std::string(option) + " is required");
-    if (!std::isfinite(*v) || *v <= 0.0) {
-        std::ostringstream s;
-        s << option << " " << *v << ": must be a positive finite number";
-        throw InputError(s.str());
-    }
-    return *v;
+    return checked_positive(*v, option);
 }
 
 nlohmann::json result_json(const calibration::Result& r) {

@@ -1,6 +1,7 @@
 #include "cli/output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -29,6 +30,15 @@ void TextTable::print(std::ostream& out) const {
     };
     line(header_);
     for (const auto& r : rows_) line(r);
+}
+
+double checked_positive(double v, const std::string& what, const SourceLocation& where) {
+    if (!std::isfinite(v) || v <= 0.0) {
+        std::ostringstream s;
+        s << what << " " << v << ": must be a positive finite number";
+        throw InputError(where, s.str());
+    }
+    return v;
 }
 
 std::string fixed(double v, int digits) {

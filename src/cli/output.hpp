@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.hpp"
+
 namespace roadfuse::cli {
 
 /// Prints a JSON document (pretty, with a trailing newline) to stdout.
@@ -22,6 +24,10 @@ private:
     std::vector<std::string> header_;
     std::vector<std::vector<std::string>> rows_;
 };
+
+/// `v` when it is a positive finite number; otherwise throws InputError at `where` naming
+/// `what` (an option or column) and the value.
+double checked_positive(double v, const std::string& what, const SourceLocation& where = {});
 
 /// Fixed-point formatting with `digits` decimals.
 std::string fixed(double v, int digits);
