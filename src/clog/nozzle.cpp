@@ -57,14 +57,22 @@ int Profile::segment(double z) const {
 // Inside the fillet of interior vertex k the slope follows a smoothstep from seg_slope_[k-1]
 // to seg_slope_[k] over [z_k - b, z_k + b] (slope and its derivative continuous, so the flow
 // velocity is continuous); the integral over the fillet equals the polyline's.
-double Profile::radius(double z) const {
-    z = std::clamp(z, z_min(), z_max());
+Profile::FilletHit Profile::fillet_at(double z) const {
     const int s = segment(z);
     for (int k : {s, s + 1}) {
         if (k < 1 || k + 1 >= static_cast<int>(v_.size())) continue;
         const double b = blend_[k];
         const double xi = z - (v_[k].z_m - b);
-        if (b > 0.0 && xi >= 0.0 && xi <= 2.0 * b) {
+        if (b > 0.0 && xi >= 0.0 && xi <= 2.0 * b) return {k, xi, b};
+    }
+    return {-1, 0.0, 0.0};
+}
+
+double Profile::radius(double z) const {
+    z = std::clamp(z, z_min(), z_max());
+    {
+        const auto [k, xi, b] = fillet_at(z);
+        if (k >= 0) {
             const double s0 = seg_slope_[k - 1], s1 = seg_slope_[k];
             const double tau = xi / (2.0 * b);
             return v_[k].r_m - s0 * b + s0 * xi +
@@ -77,12 +85,9 @@ double Profile::radius(double z) const {
 double Profile::slope(double z) const {
     if (z < z_min() || z > z_max()) return 0.0;
     const int s = segment(z);
-    for (int k : {s, s + 1}) {
-        if (k < 1 || k + 1 >= static_cast<int>(v_.size())) continue;
-        const double b = blend_[k];
-        const double xi = z - (v_[k].z_m - b);
-        if (b > 0.0 && xi >= 0.0 && xi <= 2.0 * b)
-        {
+    {
+        const auto [k, xi, b] = fillet_at(z);
+        if (k >= 0) {
             const double tau = xi / (2.0 * b);
             return seg_slope_[k - 1] + (seg_slope_[k] - seg_slope_[k - 1]) * tau * tau * (3.0 - 2.0 * tau);
         }
@@ -92,13 +97,9 @@ double Profile::slope(double z) const {
 
 double Profile::slope_derivative(double z) const {
     if (z < z_min() || z > z_max()) return 0.0;
-    const int s = segment(z);
-    for (int k : {s, s + 1}) {
-        if (k < 1 || k + 1 >= static_cast<int>(v_.size())) continue;
-        const double b = blend_[k];
-        const double xi = z - (v_[k].z_m - b);
-        if (b > 0.0 && xi >= 0.0 && xi <= 2.0 * b)
-        {
+    {
+        const auto [k, xi, b] = fillet_at(z);
+        if (k >= 0) {
             const double tau = xi / (2.0 * b);
             return (seg_slope_[k] - seg_slope_[k - 1]) * 6.0 * tau * (1.0 - tau) / (2.0 * b);
         }

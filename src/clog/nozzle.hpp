@@ -45,6 +45,13 @@ private:
     std::vector<double> seg_slope_;  ///< slope of segment k (v_k -> v_k+1)
     std::vector<double> blend_;      ///< fillet half-length at interior vertex k
     int segment(double z) const;
+    /// The interior vertex k whose fillet covers z, with xi = z - (z_k - b) and b; k < 0 if none.
+    struct FilletHit {
+        int k;
+        double xi;
+        double b;
+    };
+    FilletHit fillet_at(double z) const;
 };
 
 /// The wall of a nozzle from `z_top` (upstream, negative) to the end of the outlet land,
