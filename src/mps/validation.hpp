@@ -68,6 +68,41 @@ State hydrostatic_scene(int rows, double viscosity_pa_s, Params& p);
 /// without gravity (the droplet scene); fills `p`.
 State square_drop_scene(double side, int n, const FluidMaterial& fluid, Params& p);
 
+/// A sessile drop: the square drop of square_drop_scene resting on a no-slip floor whose
+/// wall surface has `contact_angle_deg` (the Eq. 19 wall coefficient), without gravity, with
+/// the symmetric pressure gradient; fills `p` (the caller may change its numerics).
+State sessile_drop_scene(double side, int n, const FluidMaterial& fluid,
+                         double contact_angle_deg, Params& p);
+
+/// The shape of a drop on the floor y = 0 read as a circular cap: the base half-width b (the
+/// bottom row's extent plus l0/2), the height h (the top particle plus l0/2), and the contact
+/// angle from h/b = tan(theta/2) and from the cap of the drop's area on base b.
+struct CapShape {
+    double base_half_width_m = 0.0;
+    double height_m = 0.0;
+    double angle_from_height_deg = 0.0;
+    double angle_from_area_deg = 0.0;
+    double peak_speed_m_s = 0.0;
+};
+CapShape measure_cap(const State& s, const Params& p);
+
+/// Capillary levelling: a film `rows` spacings thick on a no-slip floor, periodic in x over
+/// one wavelength of `columns` spacings, its surface at h + 2 l0 cos(k x) (column by column),
+/// without gravity; fills `p`.
+State levelling_film_scene(double spacing_m, int columns, int rows, const FluidMaterial& fluid,
+                           Params& p);
+
+/// The cos(k x) amplitude of the film's surface (the top particle of each lattice column plus
+/// l0/2), k = 2 pi / the periodic width.
+double film_surface_amplitude(const State& s, const Params& p);
+
+/// The decay rate of a small surface wave of wavenumber k on a Newtonian film of thickness h
+/// on a no-slip floor in Stokes flow (linear theory; lubrication limit sigma h^3 k^4 / (3 mu),
+/// deep limit sigma k / (2 mu)):
+///   (sigma k / (2 mu)) (sinh 2kh - 2kh) / (cosh 2kh + 2 (kh)^2 + 1).
+double capillary_levelling_rate(double sigma_n_m, double viscosity_pa_s, double wavenumber_1_m,
+                                double thickness_m);
+
 /// The dam-break scene (also the benchmark scene): a water column a wide and 2a high at the
 /// left of a tank 5a long, `columns` particles across the column; fills `p`.
 State dambreak_scene(int columns, double a, Params& p);

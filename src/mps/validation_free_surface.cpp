@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "mps/phases.hpp"
 #include "mps/surface_tension.hpp"
@@ -121,6 +122,117 @@ State square_drop_scene(double side, int n, const FluidMaterial& fluid, Params& 
     add_rectangle(s.particles, {0, 0}, {side, side}, l0, ParticleInit{});
     initialise(s, p);
     return s;
+}
+
+State sessile_drop_scene(double side, int n, const FluidMaterial& fluid,
+                         double contact_angle_deg, Params& p) {
+    const double l0 = side / n;
+    p.kernel.spacing_m = l0;
+    p.gravity_m_s2 = {0.0, 0.0};
+    p.materials = {fluid};
+    p.walls = {WallSurface{"floor", contact_angle_deg}};
+    p.surface_tension.enabled = true;
+    p.pressure.clamp_negative = false;
+    p.pressure.gradient = PressureGradient::Symmetric;  // a free body, as the droplet
+    p.pressure.surface_ghosts = true;
+    const double floor_half_width = 3.0 * side;
+    p.domain = {{-2.0 * floor_half_width, -side}, {4.0 * floor_half_width, 4.0 * side}, 0.0};
+    State s;
+    ParticleInit wall;
+    wall.kind = Kind::Wall;
+    BoxWalls sides;
+    sides.left = sides.right = false;
+    add_box_walls(s.particles, {-floor_half_width, 0.0}, {floor_half_width, 3.0 * side}, l0,
+                  sides, wall);
+    add_rectangle(s.particles, {-0.5 * side, 0.0}, {0.5 * side, side}, l0, ParticleInit{});
+    initialise(s, p);
+    return s;
+}
+
+CapShape measure_cap(const State& s, const Params& p) {
+    const auto& q = s.particles;
+    const double l0 = p.kernel.spacing_m;
+    double left = 0.0, right = 0.0, top = 0.0, area = 0.0;
+    bool base = false;
+    CapShape c;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (q.kind[i] != Kind::Fluid) continue;
+        const Vec2 x = q.position[i];
+        area += l0 * l0;
+        top = std::max(top, x.y);
+        c.peak_speed_m_s = std::max(c.peak_speed_m_s, norm(q.velocity[i]));
+        if (x.y >= l0) continue;
+        left = base ? std::min(left, x.x) : x.x;
+        right = base ? std::max(right, x.x) : x.x;
+        base = true;
+    }
+    c.base_half_width_m = 0.5 * (right - left + l0);
+    c.height_m = top + 0.5 * l0;
+    const double b = c.base_half_width_m;
+    c.angle_from_height_deg = 2.0 * std::atan(c.height_m / b) * 180.0 / M_PI;
+    // A cap of contact angle t on base 2b has area b^2 (t - sin t cos t) / sin^2 t, which
+    // grows with t from 0 to infinity on (0, pi).
+    double lo = 1e-6, hi = M_PI - 1e-6;
+    for (int k = 0; k < 80; ++k) {
+        const double t = 0.5 * (lo + hi);
+        const double a = b * b * (t - std::sin(t) * std::cos(t)) / (std::sin(t) * std::sin(t));
+        (a < area ? lo : hi) = t;
+    }
+    c.angle_from_area_deg = 0.5 * (lo + hi) * 180.0 / M_PI;
+    return c;
+}
+
+State levelling_film_scene(double spacing_m, int columns, int rows, const FluidMaterial& fluid,
+                           Params& p) {
+    const double l0 = spacing_m, width = columns * l0, h = rows * l0;
+    p.kernel.spacing_m = l0;
+    p.gravity_m_s2 = {0.0, 0.0};
+    p.materials = {fluid};
+    p.walls = {WallSurface{"floor", 90.0}};
+    p.surface_tension.enabled = true;
+    p.domain = {{0.0, -6.0 * l0}, {width, 4.0 * h}, width};
+    State s;
+    ParticleInit wall;
+    wall.kind = Kind::Wall;
+    BoxWalls sides;
+    sides.left = sides.right = false;
+    add_box_walls(s.particles, {0.0, 0.0}, {width, 3.0 * h}, l0, sides, wall);
+    const double k = 2.0 * M_PI / width;
+    ParticleInit f;
+    for (int c = 0; c < columns; ++c) {
+        const double x = (c + 0.5) * l0, top = h + 2.0 * l0 * std::cos(k * x);
+        for (int r = 0; (r + 0.5) * l0 < top; ++r) {
+            f.position = {x, (r + 0.5) * l0};
+            s.particles.add(f);
+        }
+    }
+    initialise(s, p);
+    return s;
+}
+
+double film_surface_amplitude(const State& s, const Params& p) {
+    const double l0 = p.kernel.spacing_m, width = p.domain.periodic_x_m;
+    const auto columns = static_cast<std::size_t>(std::lround(width / l0));
+    std::vector<double> top(columns, 0.0);
+    const auto& q = s.particles;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (q.kind[i] != Kind::Fluid) continue;
+        const double x = std::fmod(std::fmod(q.position[i].x, width) + width, width);
+        const auto c = std::min(static_cast<std::size_t>(x / l0), columns - 1);
+        top[c] = std::max(top[c], q.position[i].y + 0.5 * l0);
+    }
+    const double k = 2.0 * M_PI / width;
+    double a = 0.0;
+    for (std::size_t c = 0; c < columns; ++c)
+        a += top[c] * std::cos(k * (static_cast<double>(c) + 0.5) * l0);
+    return 2.0 * a / static_cast<double>(columns);
+}
+
+double capillary_levelling_rate(double sigma_n_m, double viscosity_pa_s, double wavenumber_1_m,
+                                double thickness_m) {
+    const double kh = wavenumber_1_m * thickness_m;
+    return sigma_n_m * wavenumber_1_m / (2.0 * viscosity_pa_s) *
+           (std::sinh(2.0 * kh) - 2.0 * kh) / (std::cosh(2.0 * kh) + 2.0 * kh * kh + 1.0);
 }
 
 State dambreak_scene(int columns, double a, Params& p) {
