@@ -141,18 +141,19 @@ nlohmann::json probability_json(const planning::GapProbability& p) {
     return {{"spacing_mm", p.spacing_m * 1e3}, {"p_gap", p.p_gap}, {"p_separated", p.p_separated}};
 }
 
-/// What the README's fidelity table measured for a search at coarse or standard with surface
-/// tension (the capillary bulge that joins the roads converges only from fine); empty else.
-std::string resolution_note(const planning::RecommendInput& in, const std::string& fidelity) {
-    if (!in.runs || !in.process.surface_tension || (fidelity != "coarse" && fidelity != "standard"))
-        return {};
-    return "at " + fidelity + " the capillary bulge that joins the roads is under-resolved: in "
-           "the paper's case E the critical spacing lay 0.035-0.05 mm below reference's "
-           "(README, spacing section, speed); use --fidelity fine near the border";
+/// For MPS runs with surface tension: the solver's capillary creep is faster than Stokes
+/// theory (README, MPS known shortfalls, capillary levelling), so the critical spacing found is
+/// an upper bound and the runs without surface tension give the lower one; empty else.
+std::string capillary_note(const planning::RecommendInput& in) {
+    if (!in.runs || !in.process.surface_tension) return {};
+    return "with surface tension the simulated capillary creep that rounds and joins the roads "
+           "runs 11-56 times faster than Stokes theory (more at finer spacings), so the critical "
+           "spacing is an upper bound at any fidelity; --no-surface-tension gives the lower "
+           "bound (README, spacing section, speed)";
 }
 
 /// The MPS runs and the bed and physics they were made with.
-nlohmann::json simulations_json(const planning::RecommendInput& in, const std::string& fidelity) {
+nlohmann::json simulations_json(const planning::RecommendInput& in) {
     const auto& p = in.process;
     const scenes::BedContact contact = scenes::bed_contact_in_effect(p.bed_contact_w_m2_k, p.bed_surface);
     nlohmann::json j = {{"runs", in.runs->runs}, {"steps", in.runs->steps},
@@ -164,8 +165,8 @@ nlohmann::json simulations_json(const planning::RecommendInput& in, const std::s
     j["bed_contact_w_m2_k"] = nullptr;  // perfect contact
     if (contact.w_m2_k) j["bed_contact_w_m2_k"] = *contact.w_m2_k;
     j["bed_contact_source"] = contact.source;
-    const std::string note = resolution_note(in, fidelity);
-    j["resolution_note"] = note.empty() ? nlohmann::json() : nlohmann::json(note);
+    const std::string note = capillary_note(in);
+    j["capillary_note"] = note.empty() ? nlohmann::json() : nlohmann::json(note);
     return j;
 }
 
@@ -176,7 +177,7 @@ nlohmann::json to_json(const planning::RecommendInput& in, const planning::Recom
                  {"width_mm", r.road_width_m * 1e3},
                  {"shape", in.road.shape == geometry::RoadShape::stadium ? "stadium" : "rectangle"}};
     if (in.runs)
-        j["simulations"] = simulations_json(in, r.fidelity);
+        j["simulations"] = simulations_json(in);
     j["critical_spacing_mm"] = r.search.critical_spacing_m * 1e3;
     j["full_fusion_spacing_mm"] = r.search.full_fusion_spacing_m * 1e3;
     j["recommended_spacing_mm"] = r.recommended_spacing_m * 1e3;
@@ -241,7 +242,7 @@ void print_text(const planning::RecommendInput& in, const planning::Recommendati
                   << "bed                  "
                   << bed_summary(in.process.bed_contact_w_m2_k, in.process.bed_surface)
                   << "; surface tension " << (in.process.surface_tension ? "on" : "off") << "\n";
-    if (const std::string note = resolution_note(in, r.fidelity); !note.empty())
+    if (const std::string note = capillary_note(in); !note.empty())
         std::cout << "note                 " << note << "\n";
     std::cout
               << "road                 height " << fixed(in.road.height_m * 1e3, 3) << " mm, area "

@@ -138,8 +138,10 @@ TEST(CliRecommend, CoarseFidelitySimulatesThePairAtEachSpacing) {
     EXPECT_EQ(j["simulations"]["bed_contact_w_m2_k"], 1000.0);
     EXPECT_NE(j["simulations"]["bed_contact_source"].get<std::string>().find("default estimate"),
               std::string::npos);
-    // coarse under-resolves the capillary bulge that joins the roads: the output says so
-    EXPECT_NE(j["simulations"]["resolution_note"].get<std::string>().find("fine"), std::string::npos);
+    // the simulated capillary creep is too fast: the output says the critical spacing is an
+    // upper bound and how to get the lower one
+    EXPECT_NE(j["simulations"]["capillary_note"].get<std::string>().find("--no-surface-tension"),
+              std::string::npos);
     const double crit = j["critical_spacing_mm"], full = j["full_fusion_spacing_mm"];
     EXPECT_GT(crit, 0.55);
     EXPECT_LT(crit, 0.85);
