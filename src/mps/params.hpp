@@ -16,7 +16,8 @@ namespace roadfuse::mps {
 /// ModifiedDiagonal: modified diagonal incomplete Cholesky on the matrix's own off-diagonals,
 /// applied by Eisenstat's trick (one pass over the matrix per iteration and no factor).
 enum class Preconditioner { Jacobi, IncompleteCholesky, Automatic, ModifiedDiagonal };
-enum class ViscosityMode { Implicit, Explicit, Off };
+/// Coupled: velocity and pressure in one system per step (coupled.hpp), experimental.
+enum class ViscosityMode { Implicit, Explicit, Off, Coupled };
 /// Pressure-gradient form of the correction (kinematics.cpp). MinimumShift: Koshizuka's
 /// sum_j (P_j - P_min,i) e_ij, always repulsive but not antisymmetric between pairs, so the
 /// pressure exerts a net force on a free body (a square drop of 24 x 24 particles drifted at
@@ -153,8 +154,17 @@ struct CheckParams {
     double collapse_factor = 4.0;  ///< n_i > factor n0 means the particles collapsed
 };
 
+/// ViscosityMode::Coupled (coupled.hpp).
+struct CoupledParams {
+    double tau_factor = 0.1;      ///< pressure stabilisation tau = f l0^2 / (mu + rho l0^2 / dt)
+    double density_weight = 0.0;  ///< delta_c of the density-error source
+    /// Free-surface rows: the normal-stress balance P = 2 mu n . grad u . n (else P = 0).
+    bool normal_stress = true;
+};
+
 struct Params {
     KernelParams kernel;
+    CoupledParams coupled;
     PressureParams pressure;
     ViscosityParams viscosity;
     HeatParams heat;

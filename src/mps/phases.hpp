@@ -10,6 +10,8 @@ namespace roadfuse::mps::detail {
 
 void prepare_particles(State& s, const Params& p, Workspace& w);
 void apply_explicit_forces(State& s, const Params& p, Workspace& w, double dt);
+/// Per-particle viscosity (Eq. 18 with the shear rate, temperature and liquid fraction).
+void update_viscosity(State& s, const Params& p, const Workspace& w);
 void solve_viscosity(State& s, const Params& p, Workspace& w, double dt, StepReport& r);
 /// Adds sign dt a_p (the last step's pressure acceleration) to moving particles' velocities.
 void add_pressure_acceleration(State& s, const Params& p, const Workspace& w, double dt,

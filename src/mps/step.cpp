@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "mps/coupled.hpp"
 #include "mps/phases.hpp"
 #include "mps/shifting.hpp"
 #include "mps/surface_tension.hpp"
@@ -92,7 +93,8 @@ double smallest_moving_viscosity(const State& s, const Workspace& w) {
 /// The bound of Galusinski & Vigneaux (2008) with the smallest moving viscosity when the
 /// viscosity is implicit, the inviscid capillary bound otherwise (surface_tension.hpp).
 double capillary_limit(const State& s, const Params& p, const Workspace& w) {
-    const bool implicit = p.viscosity.mode == ViscosityMode::Implicit;
+    const bool implicit = p.viscosity.mode == ViscosityMode::Implicit ||
+                          p.viscosity.mode == ViscosityMode::Coupled;
     const double mu = implicit ? smallest_moving_viscosity(s, w) : 0.0;
     if (!std::isfinite(mu)) return std::numeric_limits<double>::infinity();
     double dt = std::numeric_limits<double>::infinity();
@@ -116,7 +118,7 @@ double gravity_limit(const State& s, const Params& p, const Workspace& w) {
     if (!(g > 0.0)) return std::numeric_limits<double>::infinity();
     const double l0 = p.kernel.spacing_m;
     const double fall = std::sqrt(l0 / g);
-    if (p.viscosity.mode == ViscosityMode::Implicit) {
+    if (p.viscosity.mode == ViscosityMode::Implicit || p.viscosity.mode == ViscosityMode::Coupled) {
         double rho = 0.0;
         for (const auto& m : p.materials) rho = std::max(rho, m.density_kg_m3);
         const double mu = smallest_moving_viscosity(s, w);
@@ -191,12 +193,16 @@ StepReport step(State& s, const Params& p, Workspace& w) {
     build_neighbour_list(s, p, w);
     if (p.flow) {
         detail::apply_explicit_forces(s, p, w, dt);
-        detail::add_pressure_acceleration(s, p, w, dt, 1.0);
-        detail::solve_viscosity(s, p, w, dt, r);
-        detail::add_pressure_acceleration(s, p, w, dt, -1.0);
-        predict_positions(s, w, dt);
-        detail::solve_pressure(s, p, w, dt, r);
-        detail::correct_velocity(s, p, w, dt);
+        if (p.viscosity.mode == ViscosityMode::Coupled) {
+            detail::solve_coupled(s, p, w, dt, r);
+        } else {
+            detail::add_pressure_acceleration(s, p, w, dt, 1.0);
+            detail::solve_viscosity(s, p, w, dt, r);
+            detail::add_pressure_acceleration(s, p, w, dt, -1.0);
+            predict_positions(s, w, dt);
+            detail::solve_pressure(s, p, w, dt, r);
+            detail::correct_velocity(s, p, w, dt);
+        }
         if (p.collision.enabled) detail::resolve_collisions(s, p, w, dt);
         if (p.shifting.enabled) detail::shift_particles(s, p, w, dt);
     }

@@ -135,6 +135,9 @@ FilmTension relaxed_film_tension(const Params& base, const FluidMaterial& fluid,
     p.gravity_m_s2 = {0.0, 0.0};
     p.heat.enabled = false;
     p.time_step = TimeStepParams{};
+    // The film relaxes at a particle-scale Ohnesorge number of 2, not a Stokes flow: the split
+    // step (a coupled run's calibration too, as for the scenes' melts).
+    if (p.viscosity.mode == ViscosityMode::Coupled) p.viscosity.mode = ViscosityMode::Implicit;
     p.surface_tension.enabled = true;
     p.surface_tension.relaxed_calibration = false;
     p.pressure.gradient = PressureGradient::Symmetric;

@@ -10,6 +10,7 @@ namespace {
 
 using detail::for_neighbours;
 using detail::ghost_factor;
+using detail::update_viscosity;
 
 /// u_ghost - u_i as seen by moving fluid i: walls by their ghost, frozen fluid at rest.
 /// (Inlined into the pair loops, so that their sums stay in registers.)
@@ -19,22 +20,6 @@ using detail::ghost_factor;
     if (w.moving[j]) return q.velocity[j] - q.velocity[i];
     if (q.kind[j] == Kind::Fluid) return -q.velocity[i];
     return ghost_factor(q, j, r, p.kernel.spacing_m) * (q.velocity[j] - q.velocity[i]);
-}
-
-void update_viscosity(State& s, const Params& p, const Workspace& w) {
-    auto& q = s.particles;
-    const bool thinning = [&] {
-        for (const auto& m : p.materials)
-            if (!m.newtonian()) return true;
-        return false;
-    }();
-    const std::vector<double> rate = thinning ? shear_rate(s, p, w) : std::vector<double>{};
-    for (std::size_t i = 0; i < q.size(); ++i) {
-        if (q.kind[i] != Kind::Fluid) continue;
-        const double g = thinning ? rate[i] : 0.0;
-        q.viscosity[i] = particle_viscosity(p.materials[q.material[i]], g, q.temperature[i],
-                                            w.liquid_fraction[i]);
-    }
 }
 
 [[gnu::always_inline]] inline double pair_viscosity(const Particles& q, std::size_t i,
@@ -161,6 +146,22 @@ void assemble_viscosity_system(State& s, const Params& p, Workspace& w, double d
 }
 
 namespace detail {
+
+void update_viscosity(State& s, const Params& p, const Workspace& w) {
+    auto& q = s.particles;
+    const bool thinning = [&] {
+        for (const auto& m : p.materials)
+            if (!m.newtonian()) return true;
+        return false;
+    }();
+    const std::vector<double> rate = thinning ? shear_rate(s, p, w) : std::vector<double>{};
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (q.kind[i] != Kind::Fluid) continue;
+        const double g = thinning ? rate[i] : 0.0;
+        q.viscosity[i] = particle_viscosity(p.materials[q.material[i]], g, q.temperature[i],
+                                            w.liquid_fraction[i]);
+    }
+}
 
 void solve_viscosity(State& s, const Params& p, Workspace& w, double dt, StepReport& r) {
     const auto& vp = p.viscosity;

@@ -4,7 +4,8 @@
 // (default 0.4 s, about a road's molten time on the bed) against the exact rate
 // (mps::capillary_levelling_rate: 0.0754 1/s here). This is the surface-tension-driven creep
 // that rounds a road and grows the neck between two roads; the rows vary the spacing and the
-// pressure-gradient form (minimum shift is the deposition scenes').
+// pressure-gradient form (minimum shift is the deposition scenes'), and the last ones solve
+// velocity and pressure together (ViscosityMode::Coupled, mps/coupled.hpp).
 //   ./tests/bench/run.sh levelling [--json] [--time S]
 #include <chrono>
 #include <cmath>
@@ -40,10 +41,11 @@ struct Row {
 };
 
 Row run(double spacing_m, PressureGradient gradient, bool surface_tension, double t_end,
-        double thickness_m = kThickness) {
+        double thickness_m = kThickness, bool coupled = false) {
     Row r;
     r.thickness_mm = thickness_m * 1e3;
-    r.gradient = gradient == PressureGradient::Symmetric ? "symmetric" : "minimum shift";
+    r.gradient = coupled ? "coupled Stokes step"
+                         : (gradient == PressureGradient::Symmetric ? "symmetric" : "minimum shift");
     r.surface_tension = surface_tension;
     r.spacing_um = spacing_m * 1e6;
     Params p;
@@ -56,6 +58,7 @@ Row run(double spacing_m, PressureGradient gradient, bool surface_tension, doubl
         p.pressure.clamp_negative = false;
     }
     p.surface_tension.enabled = surface_tension;
+    if (coupled) p.viscosity.mode = ViscosityMode::Coupled;
     r.particles = s.particles.size();
     const auto start = std::chrono::steady_clock::now();
     Workspace w = make_workspace(p);
@@ -92,6 +95,9 @@ int main(int argc, char** argv) {
     rows.push_back(run(15e-6, minimum, false, t_end));
     // A layer one wavelength deep (k h = 2 pi): the floor no longer matters (exact sigma k / 2 mu).
     for (const double l0 : {30e-6, 15e-6}) rows.push_back(run(l0, minimum, true, t_end, kWavelength));
+    // Velocity and pressure solved together, with the free surface's normal stress (coupled.hpp).
+    for (const double l0 : {30e-6, 15e-6}) rows.push_back(run(l0, minimum, true, t_end, kThickness, true));
+    rows.push_back(run(30e-6, minimum, true, t_end, kWavelength, true));
     if (json) {
         nlohmann::json out = nlohmann::json::array();
         for (const Row& r : rows)

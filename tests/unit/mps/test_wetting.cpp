@@ -2,8 +2,8 @@
 // sets the shape of a drop resting on a wall: a sessile drop at a low Ohnesorge number
 // (README, MPS wetting) relaxes to a cap whose angle follows the wall's contact angle.
 // Capillary levelling of a film against linear Stokes theory (README, MPS capillary
-// levelling): the theory's limits, the scene, and the comparison (disabled: the model's
-// creep is 11-56 times too fast).
+// levelling): the theory's limits, the scene, and the comparison (the split step's creep is
+// 11-56 times too fast, so its test is disabled; the coupled step's is near the theory).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,10 +70,11 @@ TEST(MpsLevelling, ExactRateHasTheLubricationAndDeepLimits) {
 }
 
 /// ln(a0 / a) / t of the film scene's surface wave after t_end.
-double levelling_rate(bool surface_tension, double t_end) {
+double levelling_rate(bool surface_tension, double t_end, ViscosityMode mode = ViscosityMode::Implicit) {
     Params p;
     State s = levelling_film_scene(30e-6, 20, 5, newtonian_fluid(1200.0, 1000.0, 0.03), p);
     p.surface_tension.enabled = surface_tension;
+    p.viscosity.mode = mode;
     Workspace w = make_workspace(p);
     const double a0 = film_surface_amplitude(s, p);
     EXPECT_NEAR(a0, 2.0 * p.kernel.spacing_m, 0.3 * p.kernel.spacing_m);  // the wave as built
@@ -90,6 +91,13 @@ TEST(MpsLevelling, WithoutSurfaceTensionTheWaveStays) {
 TEST(MpsLevelling, DISABLED_SurfaceWaveDecaysAtTheStokesRate) {
     const double exact = capillary_levelling_rate(0.03, 1000.0, 2.0 * M_PI / 6e-4, 1.5e-4);
     EXPECT_NEAR(levelling_rate(true, 0.4), exact, 0.3 * exact);
+}
+
+// Velocity and pressure solved together, with the free surface's normal stress (coupled.hpp):
+// measured 0.061 1/s against the exact 0.0754 (the split step: 0.85).
+TEST(MpsLevelling, CoupledStepLevelsNearTheStokesRate) {
+    const double exact = capillary_levelling_rate(0.03, 1000.0, 2.0 * M_PI / 6e-4, 1.5e-4);
+    EXPECT_NEAR(levelling_rate(true, 0.4, ViscosityMode::Coupled), exact, 0.4 * exact);
 }
 
 }  // namespace

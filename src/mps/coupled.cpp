@@ -1,0 +1,218 @@
+#include "mps/coupled.hpp"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <vector>
+
+#include "mps/phases.hpp"
+#include "mps/viscosity.hpp"
+
+namespace roadfuse::mps::detail {
+namespace {
+
+using Triplet = Eigen::Triplet<double>;
+
+/// Unknown numbering: two velocity components per moving fluid particle, then one pressure
+/// per moving fluid, wall and frozen fluid particle (dummies carry none).
+struct Numbering {
+    std::vector<int> velocity;  ///< row of u_x (u_y next), -1 if known
+    std::vector<int> pressure;  ///< row of P, -1 for dummies
+    int size = 0;
+};
+
+Numbering number_unknowns(const State& s, const Workspace& w) {
+    const auto& q = s.particles;
+    Numbering n;
+    n.velocity.assign(q.size(), -1);
+    n.pressure.assign(q.size(), -1);
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (q.kind[i] == Kind::Fluid && w.moving[i]) n.velocity[i] = (n.size += 2) - 2;
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (q.kind[i] != Kind::Dummy) n.pressure[i] = n.size++;
+    return n;
+}
+
+struct System {
+    std::vector<Triplet> entries;
+    Eigen::VectorXd rhs;
+};
+
+/// What every row reads: the operators' constants at this step.
+struct Context {
+    const State& s;
+    const Params& p;
+    const Workspace& w;
+    const Numbering& n;
+    double dt, gradient, laplacian, tau_scale;
+};
+
+/// e_ij of the gradient and divergence: (d / n0) r_ij w_ij / r_ij^2.
+Vec2 pair_vector(const Context& c, Vec2 r, double r2, double wij) {
+    return (c.gradient * wij / r2) * r;
+}
+
+void momentum_rows(const Context& c, std::size_t i, System& sys) {
+    const auto& q = c.s.particles;
+    const int row = c.n.velocity[i];
+    const double rho = c.w.density[i];
+    double diag = rho / c.dt;
+    Vec2 b = (rho / c.dt) * q.velocity[i];
+    for_neighbours(c.s, c.p, c.w, i, laplacian_radius(c.p), [&](std::size_t j, Vec2 r, double, double wij) {
+        const double mu = q.kind[j] == Kind::Fluid
+                              ? 2.0 * q.viscosity[i] * q.viscosity[j] / (q.viscosity[i] + q.viscosity[j])
+                              : q.viscosity[i];
+        const double a = c.laplacian * mu * wij;
+        if (c.n.velocity[j] >= 0) {
+            diag += a;
+            sys.entries.emplace_back(row, c.n.velocity[j], -a);
+            sys.entries.emplace_back(row + 1, c.n.velocity[j] + 1, -a);
+        } else if (q.kind[j] == Kind::Fluid) {
+            diag += a;  // frozen neighbour at rest
+        } else {
+            const double beta = ghost_factor(q, j, r, c.p.kernel.spacing_m);
+            diag += beta * a;
+            b += (beta * a) * q.velocity[j];
+        }
+    });
+    sys.entries.emplace_back(row, row, diag);
+    sys.entries.emplace_back(row + 1, row + 1, diag);
+    sys.rhs[row] = b.x;
+    sys.rhs[row + 1] = b.y;
+    Vec2 self;
+    for_neighbours(c.s, c.p, c.w, i, density_radius(c.p), [&](std::size_t j, Vec2 r, double r2, double wij) {
+        if (c.n.pressure[j] < 0) return;
+        const Vec2 e = pair_vector(c, r, r2, wij);
+        sys.entries.emplace_back(row, c.n.pressure[j], e.x);
+        sys.entries.emplace_back(row + 1, c.n.pressure[j], e.y);
+        self += e;
+    });
+    sys.entries.emplace_back(row, c.n.pressure[i], -self.x);
+    sys.entries.emplace_back(row + 1, c.n.pressure[i], -self.y);
+}
+
+/// Coefficients k_j of sum_j k_j . (u_j - u_i) into row `row` over every neighbour (walls and
+/// dummies with their own velocity, frozen fluid at rest), known velocities to the rhs.
+template <class F>
+void velocity_difference_row(const Context& c, std::size_t i, int row, System& sys, F&& weight) {
+    const auto& q = c.s.particles;
+    Vec2 self;
+    for_neighbours(c.s, c.p, c.w, i, density_radius(c.p), [&](std::size_t j, Vec2 r, double r2, double wij) {
+        const Vec2 k = weight(pair_vector(c, r, r2, wij), r);
+        if (c.n.velocity[j] >= 0) {
+            sys.entries.emplace_back(row, c.n.velocity[j], k.x);
+            sys.entries.emplace_back(row, c.n.velocity[j] + 1, k.y);
+        } else {
+            sys.rhs[row] -= dot(k, q.velocity[j]);  // walls' own velocity, frozen fluid at rest
+        }
+        self += k;
+    });
+    sys.entries.emplace_back(row, c.n.velocity[i], -self.x);
+    sys.entries.emplace_back(row, c.n.velocity[i] + 1, -self.y);
+}
+
+void continuity_row(const Context& c, std::size_t i, System& sys) {
+    const int row = c.n.pressure[i];
+    velocity_difference_row(c, i, row, sys, [](Vec2 e, Vec2) { return e; });
+    const double mu = c.s.particles.viscosity[i], rho = c.w.density[i], l0 = c.p.kernel.spacing_m;
+    const double tau = c.tau_scale * l0 * l0 / (mu + rho * l0 * l0 / c.dt);
+    double diag = 0.0;
+    for_neighbours(c.s, c.p, c.w, i, laplacian_radius(c.p), [&](std::size_t j, Vec2, double, double wij) {
+        if (c.n.pressure[j] < 0) return;
+        const double a = tau * c.laplacian * wij;
+        sys.entries.emplace_back(row, c.n.pressure[j], -a);
+        diag += a;
+    });
+    sys.entries.emplace_back(row, row, diag);
+    const double n0 = c.w.reference.density.n0;
+    // compressed (n > n0): a positive divergence, to expand back
+    sys.rhs[row] += c.p.coupled.density_weight * (c.s.particles.number_density[i] - n0) / (n0 * c.dt);
+}
+
+/// P - 2 mu n . (grad u) . n = 0 with n the unit outward normal -sum r_ij w_ij / |...|.
+void surface_row(const Context& c, std::size_t i, System& sys) {
+    const auto& q = c.s.particles;
+    const int row = c.n.pressure[i];
+    Vec2 centre;
+    for_neighbours(c.s, c.p, c.w, i, density_radius(c.p), [&](std::size_t j, Vec2 r, double, double wij) {
+        if (q.kind[j] != Kind::Dummy) centre += wij * r;
+    });
+    const double len = norm(centre);
+    sys.entries.emplace_back(row, row, 1.0);
+    if (!(len > 0.0) || !c.p.coupled.normal_stress) return;  // P = 0
+    const Vec2 n = (-1.0 / len) * centre;
+    const double mu2 = 2.0 * q.viscosity[i];
+    // n_a (du_a / dx_b) n_b with du_a / dx_b = sum_j (u_j - u_i)_a e_b
+    velocity_difference_row(c, i, row, sys, [&](Vec2 e, Vec2) { return (-mu2 * dot(n, e)) * n; });
+}
+
+/// Walls and frozen fluid: P_i = sum_j w_ij (P_j + rho g . (r_i - r_j)) / sum_j w_ij over the
+/// moving fluid within the density radius (0 without any).
+void boundary_row(const Context& c, std::size_t i, System& sys) {
+    const int row = c.n.pressure[i];
+    sys.entries.emplace_back(row, row, 1.0);
+    double total = 0.0;
+    for_neighbours(c.s, c.p, c.w, i, density_radius(c.p), [&](std::size_t j, Vec2, double, double wij) {
+        if (c.n.velocity[j] >= 0) total += wij;
+    });
+    if (!(total > 0.0)) return;
+    for_neighbours(c.s, c.p, c.w, i, density_radius(c.p), [&](std::size_t j, Vec2 r, double, double wij) {
+        if (c.n.velocity[j] < 0) return;
+        sys.entries.emplace_back(row, c.n.pressure[j], -wij / total);
+        sys.rhs[row] -= wij / total * c.w.density[j] * dot(c.p.gravity_m_s2, r);
+    });
+}
+
+void mark_surface(State& s, const Params& p, const Workspace& w) {
+    auto& q = s.particles;
+    const double threshold = p.pressure.surface_threshold * w.reference.density.n0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        double n = 0.0;
+        for_neighbours(s, p, w, i, density_radius(p), [&](std::size_t, Vec2, double, double wij) { n += wij; });
+        q.number_density[i] = n;
+        q.surface[i] = q.kind[i] != Kind::Dummy && n < threshold;
+    }
+}
+
+}  // namespace
+
+void solve_coupled(State& s, const Params& p, Workspace& w, double dt, StepReport& r) {
+    auto& q = s.particles;
+    update_viscosity(s, p, w);
+    mark_surface(s, p, w);
+    const Numbering n = number_unknowns(s, w);
+    const Context c{s, p, w, n, dt, 2.0 / w.reference.density.n0,
+                    4.0 / (w.reference.laplacian.lambda0 * w.reference.laplacian.n0),
+                    p.coupled.tau_factor};
+    System sys{{}, Eigen::VectorXd::Zero(n.size)};
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (n.velocity[i] >= 0) {
+            momentum_rows(c, i, sys);
+            if (q.surface[i]) surface_row(c, i, sys);
+            else continuity_row(c, i, sys);
+        } else if (n.pressure[i] >= 0) {
+            boundary_row(c, i, sys);
+        }
+    }
+    Eigen::SparseMatrix<double> a(n.size, n.size);
+    a.setFromTriplets(sys.entries.begin(), sys.entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+    lu.compute(a);
+    if (lu.info() != Eigen::Success) fail(s, p, dt, "coupled Stokes system: sparse LU failed (" + lu.lastErrorMessage() + ")");
+    const Eigen::VectorXd x = lu.solve(sys.rhs);
+    r.pressure_unknowns = static_cast<std::size_t>(n.size);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (n.velocity[i] >= 0) {
+            q.velocity[i] = {x[n.velocity[i]], x[n.velocity[i] + 1]};
+            q.position[i] += dt * q.velocity[i];
+        }
+        q.pressure[i] = n.pressure[i] >= 0 ? x[n.pressure[i]] : 0.0;
+    }
+    const double width = p.domain.periodic_x_m, x0 = p.domain.min.x;
+    if (width > 0.0)
+        for (std::size_t i = 0; i < q.size(); ++i)
+            if (n.velocity[i] >= 0)
+                q.position[i].x = x0 + std::fmod(std::fmod(q.position[i].x - x0, width) + width, width);
+}
+
+}  // namespace roadfuse::mps::detail
