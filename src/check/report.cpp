@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "planning/slicer.hpp"
+#include "scenes/road_scene.hpp"
 
 namespace roadfuse::check {
 namespace {
@@ -144,6 +145,7 @@ void write_text_report(std::ostream& out, const CheckResult& r, const ReportOpti
         << " layers, " << r.checked_pairs.size() << " pairs in " << r.classes.size()
         << " condition classes (" << r.simulated_classes << " simulated, " << r.cache_hits
         << " from cache), material " << o.material << "\n";
+    if (r.simulated_classes + r.cache_hits > 0) out << "note: " << scenes::kCapillaryCreepNote << "\n";
     if (r.undecided_left_to_geometric > 0)
         out << "note: " << r.undecided_left_to_geometric
             << " undecided classes were left to the geometric model (--max-simulations)\n";
@@ -224,6 +226,9 @@ nlohmann::json json_report(const CheckResult& r, const ReportOptions& o) {
     j["simulated_classes"] = r.simulated_classes;
     j["cache_hits"] = r.cache_hits;
     j["undecided_left_to_geometric"] = r.undecided_left_to_geometric;
+    j["capillary_note"] = r.simulated_classes + r.cache_hits > 0
+                              ? nlohmann::json(scenes::kCapillaryCreepNote)
+                              : nlohmann::json();
     j["simulation_failures"] = nlohmann::json::array();
     for (std::size_t k = 0; k < r.classes.size(); ++k)
         if (!r.classes[k].simulation_error.empty())

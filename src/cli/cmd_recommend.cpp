@@ -20,6 +20,7 @@
 #include "planning/gap_png.hpp"
 #include "planning/recommend.hpp"
 #include "scenes/spec.hpp"
+#include "scenes/road_scene.hpp"
 
 namespace roadfuse::cli {
 namespace {
@@ -146,10 +147,9 @@ nlohmann::json probability_json(const planning::GapProbability& p) {
 /// an upper bound and the runs without surface tension give the lower one; empty else.
 std::string capillary_note(const planning::RecommendInput& in) {
     if (!in.runs || !in.process.surface_tension) return {};
-    return "with surface tension the simulated capillary creep that rounds and joins the roads "
-           "runs 11-56 times faster than Stokes theory (more at finer spacings), so the critical "
-           "spacing is an upper bound at any fidelity; --no-surface-tension gives the lower "
-           "bound (README, spacing section, speed)";
+    return std::string(scenes::kCapillaryCreepNote) +
+           " (the critical spacing too); --no-surface-tension gives the lower bound (README, "
+           "spacing section, speed)";
 }
 
 /// The MPS runs and the bed and physics they were made with.

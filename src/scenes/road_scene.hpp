@@ -97,6 +97,14 @@ struct Scene {
 /// tests/unit/scenes/test_surface_tension_scene.cpp repeats the measurement.
 inline constexpr double kMeltSurfaceCorrection = 0.68;
 
+/// What a result simulated with surface tension must be read with: the solver's capillary
+/// creep in a melt runs 11-56 times faster than Stokes theory (the capillary-levelling
+/// benchmark, more at finer spacings), so simulated joints are an upper bound.
+inline constexpr const char* kCapillaryCreepNote =
+    "with surface tension the simulated capillary creep that rounds and joins the roads runs "
+    "11-56 times faster than Stokes theory (more at finer spacings), so simulated joints are an "
+    "upper bound at any fidelity";
+
 /// The Eq. 19 calibration of the spec's scenes (all 1 without surface tension): the same for
 /// every road of one fluid and fidelity. kMeltSurfaceCorrection for a melt at the capped
 /// Ohnesorge number, else mps::relaxed_surface_corrections (a relaxed film, about a second).

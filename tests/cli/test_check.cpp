@@ -104,6 +104,7 @@ TEST(CheckCli, JsonHasTheDocumentedKeys) {
                           "findings", "schema_version"})
         EXPECT_TRUE(j.contains(k)) << k;
     EXPECT_EQ(j["summary"]["partial"], 1);
+    EXPECT_TRUE(j["capillary_note"].is_null());  // nothing simulated at geometric fidelity
     const auto& f = j["findings"].at(0);
     for (const char* k : {"layer", "z_mm", "lines", "features", "spacing_mm", "layer_height_mm",
                           "state", "void_fraction", "critical_spacing_mm", "model"})
@@ -191,6 +192,8 @@ TEST(CheckCli, CoarseFidelitySimulatesTheUndecidedClass) {
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_GE(j["simulated_classes"].get<int>(), 1);
+    // simulated with surface tension: the creep caveat comes with the result
+    EXPECT_NE(j["capillary_note"].get<std::string>().find("upper bound"), std::string::npos);
     bool simulated = false;
     for (const auto& c : j["findings"]) {
         if (c["model"].get<std::string>().rfind("coarse", 0) != 0) continue;
