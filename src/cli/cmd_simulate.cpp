@@ -39,6 +39,7 @@ struct SimulateOptions {
     std::string nozzle_model = "section";
     std::string physics = "full";
     bool surface_tension = true;
+    bool coupled_stokes = false;
     double nozzle_diameter_mm = 0.4;
     double face_ratio = 2.4;
     std::optional<double> nozzle_temp_c;
@@ -103,6 +104,7 @@ scenes::SceneSpec make_spec(const SimulateOptions& o) {
         bad("--substrate", o.substrate, "must be bed or layer");
     s.substrate = o.substrate == "layer" ? scenes::Substrate::layer : scenes::Substrate::bed;
     s.surface_tension = o.surface_tension;
+    s.coupled_stokes = o.coupled_stokes;
     s.face_ratio = o.face_ratio;
     s.viscosity_factor = o.viscosity_factor;
     const double k = materials::kCelsiusToKelvin;
@@ -167,6 +169,7 @@ void print_summary(const nlohmann::json& j) {
                    : fixed(j["bed_contact_w_m2_k"].get<double>(), 0) + " (" +
                          j["bed_contact_source"].get<std::string>() + ")"});
     t.add_row({"surface_tension", j["surface_tension"].get<bool>() ? "yes" : "no"});
+    if (j["coupled_stokes"].get<bool>()) t.add_row({"coupled_stokes", "yes (experimental)"});
     if (j.contains("gap")) {
         const auto& g = j["gap"];
         t.add_row({"gap.state", g["state"].get<std::string>()});
@@ -231,6 +234,8 @@ void add_simulate(CLI::App& app, Runner& run) {
     c->add_option("--physics", o->physics, "flow (isothermal) or full (heat, solidification)")->capture_default_str();
     c->add_flag("--surface-tension,!--no-surface-tension", o->surface_tension,
                 "Solve surface tension (Eq. 19; default on)");
+    c->add_flag("--coupled-stokes", o->coupled_stokes,
+                "Experimental: solve velocity and pressure together each step (direct solve; slower)");
     c->add_option("--nozzle-diameter", o->nozzle_diameter_mm, "Nozzle hole diameter (mm)")->capture_default_str();
     c->add_option("--face-ratio", o->face_ratio, "Nozzle flat face diameter / hole diameter")->capture_default_str();
     c->add_option("--nozzle-temp", o->nozzle_temp_c, "Nozzle temperature (C; default: the material's)");

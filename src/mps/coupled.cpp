@@ -202,10 +202,8 @@ void solve_coupled(State& s, const Params& p, Workspace& w, double dt, StepRepor
     const Eigen::VectorXd x = lu.solve(sys.rhs);
     r.pressure_unknowns = static_cast<std::size_t>(n.size);
     for (std::size_t i = 0; i < q.size(); ++i) {
-        if (n.velocity[i] >= 0) {
-            q.velocity[i] = {x[n.velocity[i]], x[n.velocity[i] + 1]};
-            q.position[i] += dt * q.velocity[i];
-        }
+        if (n.velocity[i] >= 0) q.velocity[i] = {x[n.velocity[i]], x[n.velocity[i] + 1]};
+        if (n.velocity[i] >= 0 || q.kind[i] == Kind::MovingWall) q.position[i] += dt * q.velocity[i];
         q.pressure[i] = n.pressure[i] >= 0 ? x[n.pressure[i]] : 0.0;
     }
     const double width = p.domain.periodic_x_m, x0 = p.domain.min.x;

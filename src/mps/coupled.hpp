@@ -26,7 +26,7 @@ struct StepReport;
 namespace detail {
 
 /// The coupled phase of one step: velocities are u* on entry; on exit u^{n+1}, the
-/// pressures, and positions advanced by dt u^{n+1}.
+/// pressures, and positions advanced by dt u^{n+1} (moving walls by their own velocity).
 void solve_coupled(State& s, const Params& p, Workspace& w, double dt, StepReport& r);
 
 }  // namespace detail

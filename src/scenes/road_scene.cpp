@@ -110,6 +110,12 @@ mps::Params make_params(const SceneSpec& s) {
     if (s.surface_tension && p.surface_tension.corrections.empty())
         p.surface_tension.corrections = melt_corrections(p);
     if (s.bed_surface) add_surface_materials(p, s);  // each layer takes the road's correction
+    if (s.coupled_stokes) {
+        // With the density-error source of Eq. 15 at 0.2 (the sessile drop survives longer
+        // with it; without it the melt's particles cluster in the stagnation flow).
+        p.viscosity.mode = mps::ViscosityMode::Coupled;
+        p.coupled.density_weight = 0.2;
+    }
     return p;
 }
 

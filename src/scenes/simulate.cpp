@@ -39,7 +39,7 @@ RunStats run_named(Scene& sc, const RunLimits& lim, const StepObserver& obs, con
         o << "laying the " << what << " (--height " << s.height_m * 1e3 << " --speed "
           << s.speed_m_s * 1e3 << " --ejection-speed " << sc.nozzle.ejection_m_s * 1e3
           << " --fidelity " << s.fidelity.name << " --viscosity-factor " << s.viscosity_factor
-          << "): " << e.what();
+          << (s.coupled_stokes ? " --coupled-stokes" : "") << "): " << e.what();
         throw NumericalError(o.str());
     }
 }
@@ -121,6 +121,7 @@ nlohmann::json summary_json(const SimulationResult& r) {
     j["physics"] = to_string(s.physics);
     j["substrate"] = to_string(s.substrate);
     j["surface_tension"] = s.surface_tension;
+    j["coupled_stokes"] = s.coupled_stokes;
     const std::optional<double> contact = bed_contact_w_m2_k(s);  // bed_contact.hpp
     if (contact) j["bed_contact_w_m2_k"] = *contact;
     else j["bed_contact_w_m2_k"] = nullptr;  // perfect contact, or no heat solved

@@ -66,6 +66,9 @@ struct SceneSpec {
     // Model and numerics
     Physics physics = Physics::full;
     bool surface_tension = true;      ///< Eq. 19 (it shapes the joint of a pair; README)
+    /// Velocity and pressure solved together (mps::ViscosityMode::Coupled, experimental: a
+    /// direct solve per step; README, MPS known shortfalls and deposition scenes).
+    bool coupled_stokes = false;
     /// Eq. 19's calibration per scene material, computed once (surface_tension_corrections)
     /// for runs of one fluid and fidelity; empty: each run calibrates.
     std::vector<double> surface_corrections;

@@ -57,6 +57,21 @@ TEST(Simulate, RoadBWritesSummaryCsvFramesAndPictures) {
     fs::remove_all(dir);
 }
 
+// The experimental coupled step (velocity and pressure in one system) lays case E's road: the
+// delivered area is conserved and the road has about the nozzle-shaped width (measured 0.706 mm
+// at coarse; the split step with surface tension 0.694).
+TEST(Simulate, CoupledStokesLaysARoad) {
+    const CliResult r = run_cli("simulate --height 0.179 --area 0.1185 --speed 18 --fidelity coarse "
+                                "--coupled-stokes --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["coupled_stokes"], true);
+    EXPECT_EQ(j["inflow_particles"], j["inflow_target_particles"]);
+    EXPECT_LT(std::abs(j["area_error"].get<double>()), 0.02);
+    EXPECT_GT(j["width_mm"].get<double>(), 0.65);
+    EXPECT_LT(j["width_mm"].get<double>(), 0.75);
+}
+
 TEST(Simulate, ImpossibleParametersExitTwoNamingTheOption) {
     CliResult r = run_cli("simulate --height 0.6 --area 0.02 --speed 18");
     EXPECT_EQ(r.exit_code, 2);
