@@ -143,13 +143,11 @@ nlohmann::json probability_json(const planning::GapProbability& p) {
 }
 
 /// For MPS runs with surface tension: the solver's capillary creep is faster than Stokes
-/// theory (README, MPS known shortfalls, capillary levelling), so the critical spacing found is
-/// an upper bound and the runs without surface tension give the lower one; empty else.
+/// theory and the coupled step lays wider roads (README, MPS known shortfalls and spacing
+/// section), so the critical spacing found is uncertain; empty else.
 std::string capillary_note(const planning::RecommendInput& in) {
     if (!in.runs || !in.process.surface_tension) return {};
-    return std::string(scenes::kCapillaryCreepNote) +
-           " (the critical spacing too); --no-surface-tension gives the lower bound (README, "
-           "spacing section, speed)";
+    return std::string(scenes::kCapillaryCreepNote) + " (README, spacing section, speed)";
 }
 
 /// The MPS runs and the bed and physics they were made with.

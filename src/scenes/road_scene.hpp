@@ -97,13 +97,16 @@ struct Scene {
 /// tests/unit/scenes/test_surface_tension_scene.cpp repeats the measurement.
 inline constexpr double kMeltSurfaceCorrection = 0.68;
 
-/// What a result simulated with surface tension must be read with: the solver's capillary
-/// creep in a melt runs 11-56 times faster than Stokes theory (the capillary-levelling
-/// benchmark, more at finer spacings), so simulated joints are an upper bound.
+/// What a result simulated with the split step must be read with: its capillary creep in a
+/// melt runs 11-56 times faster than Stokes theory (the capillary-levelling benchmark, more at
+/// finer spacings), and the experimental coupled step, whose creep is near that rate, lays
+/// wider roads (README, deposition scenes and spacing section).
 inline constexpr const char* kCapillaryCreepNote =
-    "with surface tension the simulated capillary creep that rounds and joins the roads runs "
-    "11-56 times faster than Stokes theory (more at finer spacings), so simulated joints are an "
-    "upper bound at any fidelity";
+    "the simulated capillary creep that rounds and joins the roads runs 11-56 times faster than "
+    "Stokes theory (more at finer spacings), and the experimental coupled solver "
+    "(simulate --coupled-stokes), whose creep is near that rate, widens the roads instead (case "
+    "E's critical spacing: 0.69-0.70 mm here, above 0.74 mm with it at coarse): read a "
+    "simulated critical spacing as uncertain by about 0.05 mm";
 
 /// The Eq. 19 calibration of the spec's scenes (all 1 without surface tension): the same for
 /// every road of one fluid and fidelity. kMeltSurfaceCorrection for a melt at the capped

@@ -193,7 +193,7 @@ TEST(CheckCli, CoarseFidelitySimulatesTheUndecidedClass) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_GE(j["simulated_classes"].get<int>(), 1);
     // simulated with surface tension: the creep caveat comes with the result
-    EXPECT_NE(j["capillary_note"].get<std::string>().find("upper bound"), std::string::npos);
+    EXPECT_NE(j["capillary_note"].get<std::string>().find("uncertain"), std::string::npos);
     bool simulated = false;
     for (const auto& c : j["findings"]) {
         if (c["model"].get<std::string>().rfind("coarse", 0) != 0) continue;

@@ -138,10 +138,11 @@ TEST(CliRecommend, CoarseFidelitySimulatesThePairAtEachSpacing) {
     EXPECT_EQ(j["simulations"]["bed_contact_w_m2_k"], 1000.0);
     EXPECT_NE(j["simulations"]["bed_contact_source"].get<std::string>().find("default estimate"),
               std::string::npos);
-    // the simulated capillary creep is too fast: the output says the critical spacing is an
-    // upper bound and how to get the lower one
-    EXPECT_NE(j["simulations"]["capillary_note"].get<std::string>().find("--no-surface-tension"),
-              std::string::npos);
+    // the simulated capillary creep is too fast: the output says the critical spacing is
+    // uncertain and names the coupled solver
+    const std::string note = j["simulations"]["capillary_note"];
+    EXPECT_NE(note.find("uncertain"), std::string::npos);
+    EXPECT_NE(note.find("--coupled-stokes"), std::string::npos);
     const double crit = j["critical_spacing_mm"], full = j["full_fusion_spacing_mm"];
     EXPECT_GT(crit, 0.55);
     EXPECT_LT(crit, 0.85);
