@@ -59,10 +59,7 @@ void momentum_rows(const Context& c, std::size_t i, System& sys) {
     double diag = rho / c.dt;
     Vec2 b = (rho / c.dt) * q.velocity[i];
     for_neighbours(c.s, c.p, c.w, i, laplacian_radius(c.p), [&](std::size_t j, Vec2 r, double, double wij) {
-        const double mu = q.kind[j] == Kind::Fluid
-                              ? 2.0 * q.viscosity[i] * q.viscosity[j] / (q.viscosity[i] + q.viscosity[j])
-                              : q.viscosity[i];
-        const double a = c.laplacian * mu * wij;
+        const double a = c.laplacian * pair_viscosity(q, i, j) * wij;
         if (c.n.velocity[j] >= 0) {
             diag += a;
             sys.entries.emplace_back(row, c.n.velocity[j], -a);
@@ -163,6 +160,10 @@ void boundary_row(const Context& c, std::size_t i, System& sys) {
     });
 }
 
+/// Number densities and surface flags as the pressure phase's detect_surface, from this step's
+/// neighbour loop: the coupled step has no pair geometry of its own, and taking the pressure
+/// phase's (measure_pairs, weights equal up to rounding) made case E's coarse road fail at
+/// step 295 (README, deposition scenes: the coupled scene runs are not yet robust).
 void mark_surface(State& s, const Params& p, const Workspace& w) {
     auto& q = s.particles;
     const double threshold = p.pressure.surface_threshold * w.reference.density.n0;
@@ -206,11 +207,9 @@ void solve_coupled(State& s, const Params& p, Workspace& w, double dt, StepRepor
         if (n.velocity[i] >= 0 || q.kind[i] == Kind::MovingWall) q.position[i] += dt * q.velocity[i];
         q.pressure[i] = n.pressure[i] >= 0 ? x[n.pressure[i]] : 0.0;
     }
-    const double width = p.domain.periodic_x_m, x0 = p.domain.min.x;
-    if (width > 0.0)
+    if (p.domain.periodic_x_m > 0.0)
         for (std::size_t i = 0; i < q.size(); ++i)
-            if (n.velocity[i] >= 0)
-                q.position[i].x = x0 + std::fmod(std::fmod(q.position[i].x - x0, width) + width, width);
+            if (n.velocity[i] >= 0) q.position[i].x = wrap_x(p.domain, q.position[i].x);
 }
 
 }  // namespace roadfuse::mps::detail

@@ -85,12 +85,7 @@ void correct_velocity(State& s, const Params& p, Workspace& w, double dt) {
             q.velocity[i] += du[i];
             q.position[i] += dt * du[i];
         }
-        if (periodic && q.kind[i] != Kind::Dummy) {
-            const double x0 = p.domain.min.x;
-            q.position[i].x = x0 + std::fmod(std::fmod(q.position[i].x - x0, p.domain.periodic_x_m) +
-                                                 p.domain.periodic_x_m,
-                                             p.domain.periodic_x_m);
-        }
+        if (periodic && q.kind[i] != Kind::Dummy) q.position[i].x = wrap_x(p.domain, q.position[i].x);
     }
 }
 

@@ -5,6 +5,7 @@
 // stored compressed (CSR), each particle's neighbours sorted by index (by a transpose of the
 // symmetric relation, not a sort). The search radius carries a skin so that the list stays
 // complete while particles move within one step.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -30,6 +31,13 @@ inline Vec2 displacement(const Domain& d, Vec2 from, Vec2 to) {
         else if (r.x < -half) r.x += d.periodic_x_m;
     }
     return r;
+}
+
+/// x brought back into [min.x, min.x + periodic_x_m) in a periodic domain (unchanged else).
+inline double wrap_x(const Domain& d, double x) {
+    if (!(d.periodic_x_m > 0.0)) return x;
+    return d.min.x + std::fmod(std::fmod(x - d.min.x, d.periodic_x_m) + d.periodic_x_m,
+                               d.periodic_x_m);
 }
 
 struct NeighbourList {

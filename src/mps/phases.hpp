@@ -41,6 +41,16 @@ inline double ghost_factor(const Particles& p, std::size_t j, Vec2 r_ij, double 
     return 1.0 + p.wall_depth[j] / di;
 }
 
+/// mu_ij of the viscous operator: the harmonic mean of two fluid particles' viscosities, the
+/// fluid's own against a wall.
+[[gnu::always_inline]] inline double pair_viscosity(const Particles& q, std::size_t i,
+                                                    std::size_t j) {
+    if (q.kind[j] != Kind::Fluid) return q.viscosity[i];
+    const double a = q.viscosity[i];
+    const double b = q.viscosity[j];
+    return a == b ? a : 2.0 * a * b / (a + b);  // no division for equal viscosities
+}
+
 /// Calls f(j, r_ij, r2, w) for neighbours j of i closer than re (r_ij = r_j - r_i; r2
 /// clamped below at r_min^2, w by Eq. 10).
 template <class F>

@@ -10,6 +10,7 @@ namespace {
 
 using detail::for_neighbours;
 using detail::ghost_factor;
+using detail::pair_viscosity;
 using detail::update_viscosity;
 
 /// u_ghost - u_i as seen by moving fluid i: walls by their ghost, frozen fluid at rest.
@@ -22,13 +23,6 @@ using detail::update_viscosity;
     return ghost_factor(q, j, r, p.kernel.spacing_m) * (q.velocity[j] - q.velocity[i]);
 }
 
-[[gnu::always_inline]] inline double pair_viscosity(const Particles& q, std::size_t i,
-                                                    std::size_t j) {
-    if (q.kind[j] != Kind::Fluid) return q.viscosity[i];
-    const double a = q.viscosity[i];
-    const double b = q.viscosity[j];
-    return a == b ? a : 2.0 * a * b / (a + b);  // no division for equal viscosities
-}
 
 struct ViscousSystem {
     std::vector<std::vector<double>> rhs;
