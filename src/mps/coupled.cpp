@@ -3,6 +3,8 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <vector>
 
 #include "mps/phases.hpp"
@@ -160,7 +162,8 @@ void boundary_row(const Context& c, std::size_t i, System& sys) {
     });
 }
 
-/// Number densities and surface flags as the pressure phase's detect_surface, from this step's
+/// Number densities and surface flags (the pressure phase's density threshold and, in
+/// addition, a lopsided neighbourhood: CoupledParams::surface_asymmetry) from this step's
 /// neighbour loop: the coupled step has no pair geometry of its own, and taking the pressure
 /// phase's (measure_pairs, weights equal up to rounding) made case E's coarse road fail at
 /// step 295 (README, deposition scenes: the coupled scene runs are not yet robust).
@@ -168,11 +171,41 @@ void mark_surface(State& s, const Params& p, const Workspace& w) {
     auto& q = s.particles;
     const double threshold = p.pressure.surface_threshold * w.reference.density.n0;
     for (std::size_t i = 0; i < q.size(); ++i) {
-        double n = 0.0;
-        for_neighbours(s, p, w, i, density_radius(p), [&](std::size_t, Vec2, double, double wij) { n += wij; });
+        double n = 0.0, spread = 0.0;
+        Vec2 centre;
+        for_neighbours(s, p, w, i, density_radius(p), [&](std::size_t, Vec2 r, double r2, double wij) {
+            n += wij;
+            centre += wij * r;
+            spread += wij * std::sqrt(r2);
+        });
         q.number_density[i] = n;
-        q.surface[i] = q.kind[i] != Kind::Dummy && n < threshold;
+        const bool lopsided = norm(centre) >= p.coupled.surface_asymmetry * spread;
+        q.surface[i] = q.kind[i] != Kind::Dummy && n < threshold && lopsided;
     }
+}
+
+/// A direct solve of a near-singular system can return a solution that does not satisfy it:
+/// the step fails at the row with the largest relative residual. (A closed pocket of melt,
+/// whose pressure level nothing fixes, is not caught here: its level is arbitrary but its
+/// velocities are not.)
+void check_residual(const State& s, const Params& p, double dt, const Numbering& n,
+                    const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& x,
+                    const Eigen::VectorXd& b) {
+    // Each row's residual against its own scale, sum_j |a_kj x_j| or its rhs.
+    const Eigen::VectorXd scale = (a.cwiseAbs() * x.cwiseAbs()).cwiseMax(b.cwiseAbs());
+    const Eigen::VectorXd relative =
+        (a * x - b).cwiseAbs().cwiseQuotient(scale.cwiseMax(std::numeric_limits<double>::min()));
+    Eigen::Index worst = 0;
+    const double r_max = relative.maxCoeff(&worst);
+    if (std::isfinite(r_max) && !(r_max > p.coupled.residual_tolerance)) return;
+    std::size_t particle = 0;
+    for (std::size_t i = 0; i < n.pressure.size(); ++i)
+        if (n.pressure[i] == worst || n.velocity[i] == worst || n.velocity[i] + 1 == worst) particle = i;
+    std::ostringstream o;
+    o << "coupled Stokes system: relative residual " << r_max << " in the row of this "
+      << "particle, above the tolerance " << p.coupled.residual_tolerance
+      << " (the direct solve of a near-singular system)";
+    fail(s, p, dt, failure_at(s, particle, o.str()));
 }
 
 }  // namespace
@@ -201,6 +234,7 @@ void solve_coupled(State& s, const Params& p, Workspace& w, double dt, StepRepor
     lu.compute(a);
     if (lu.info() != Eigen::Success) fail(s, p, dt, "coupled Stokes system: sparse LU failed (" + lu.lastErrorMessage() + ")");
     const Eigen::VectorXd x = lu.solve(sys.rhs);
+    check_residual(s, p, dt, n, a, x, sys.rhs);
     r.pressure_unknowns = static_cast<std::size_t>(n.size);
     for (std::size_t i = 0; i < q.size(); ++i) {
         if (n.velocity[i] >= 0) q.velocity[i] = {x[n.velocity[i]], x[n.velocity[i] + 1]};

@@ -12,9 +12,12 @@
 // cannot hold. Walls' and frozen fluid's pressures are the Eq. 10-weighted mean of their fluid
 // neighbours' (plus the hydrostatic difference; Adami, Hu & Adams 2012). tau = tau_factor l0^2
 // / (mu + rho l0^2 / dt) is a Brezzi-Pitkaranta pressure stabilisation (the lattice's
-// checkerboard is in the null space of G). Solved by a direct sparse LU (Eigen), so it is for
-// small scenes: it is what brings the capillary levelling of a melt film to the Stokes rate
-// (README, MPS known shortfalls).
+// checkerboard is in the null space of G). A particle is on the free surface when its number
+// density is below the threshold and its neighbourhood is lopsided (CoupledParams::
+// surface_asymmetry): by density alone a slightly expanded melt is "surface" inside, and its
+// rows then hold an arbitrary normal's stress instead of continuity. Solved by a direct sparse
+// LU (Eigen), its residual checked row by row, so it is for small scenes: it is what brings
+// the capillary levelling of a melt film to the Stokes rate (README, MPS known shortfalls).
 
 namespace roadfuse::mps {
 

@@ -160,6 +160,16 @@ struct CoupledParams {
     double density_weight = 0.0;  ///< delta_c of the density-error source
     /// Free-surface rows: the normal-stress balance P = 2 mu n . grad u . n (else P = 0).
     bool normal_stress = true;
+    /// A particle below the density threshold is on the surface only where its neighbourhood
+    /// is lopsided: |sum_j w_ij r_ij| / sum_j w_ij |r_ij| at least this (0: density alone).
+    /// On the lattice at r_e = 2.1 l0: 0.44 on a flat surface, 0.17 beside a vacancy, above
+    /// 0.1 in the inner corners of a staircase surface. Without it the coupled rows put a
+    /// normal-stress condition with an arbitrary normal inside the melt (README, MPS).
+    double surface_asymmetry = 0.1;
+    /// Largest relative residual |A x - b|_k / sum_j |a_kj x_j| of the direct solve in any row
+    /// before the step fails (the scenes' regular but ill-conditioned systems, melt beside
+    /// frozen particles at 1e7 Pa s, reach about 1e-6).
+    double residual_tolerance = 1e-3;
 };
 
 struct Params {

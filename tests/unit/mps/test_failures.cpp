@@ -57,6 +57,20 @@ TEST(MpsFailures, ViscousSolveThatDoesNotConvergeNamesAParticle) {
     EXPECT_NE(what.find("largest residual at particle "), std::string::npos) << what;
 }
 
+TEST(MpsFailures, CoupledSolveWithAResidualNamesTheParticleOfItsRow) {
+    Params p;
+    State s = hydrostatic_scene(10, 100.0, p);
+    p.viscosity.mode = ViscosityMode::Coupled;
+    p.coupled.residual_tolerance = 1e-300;  // any rounding error of the direct solve
+    const std::string what = failure_of(s, p);
+    EXPECT_NE(what.find("coupled Stokes system: relative residual"), std::string::npos) << what;
+    EXPECT_NE(what.find("at particle "), std::string::npos) << what;
+    EXPECT_NE(what.find("MPS step 0"), std::string::npos) << what;
+    State again = hydrostatic_scene(10, 100.0, p);
+    p.coupled.residual_tolerance = Params{}.coupled.residual_tolerance;
+    EXPECT_EQ(failure_of(again, p), "");  // the same solve passes the default tolerance
+}
+
 TEST(MpsFailures, HeatSolveThatDoesNotConvergeNamesAParticle) {
     Params p;
     State s = hydrostatic_scene(10, 100.0, p);

@@ -6,7 +6,9 @@
 // 11-56 times too fast, so its test is disabled; the coupled step's is near the theory).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "mps/solver.hpp"
 #include "mps/validation.hpp"
@@ -98,6 +100,56 @@ TEST(MpsLevelling, DISABLED_SurfaceWaveDecaysAtTheStokesRate) {
 TEST(MpsLevelling, CoupledStepLevelsNearTheStokesRate) {
     const double exact = capillary_levelling_rate(0.03, 1000.0, 2.0 * M_PI / 6e-4, 1.5e-4);
     EXPECT_NEAR(levelling_rate(true, 0.4, ViscosityMode::Coupled), exact, 0.4 * exact);
+}
+
+/// Surface flags of the coupled step after one step of the film stretched by 3 % in height
+/// (every interior particle then has n < 0.97 n0, the density threshold).
+struct StretchedFlags {
+    int flagged = 0;         ///< fluid particles flagged as surface
+    int below_the_top = 0;   ///< of those, deeper than two spacings under their column's top
+    int fluid = 0;
+};
+
+StretchedFlags flags_of_stretched_film(double surface_asymmetry) {
+    Params p;
+    State s = levelling_film_scene(30e-6, 20, 5, newtonian_fluid(1200.0, 1000.0, 0.03), p);
+    p.viscosity.mode = ViscosityMode::Coupled;
+    p.coupled.surface_asymmetry = surface_asymmetry;
+    const double l0 = p.kernel.spacing_m;
+    auto& q = s.particles;
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (q.kind[i] == Kind::Fluid) q.position[i].y *= 1.03;  // the floor's top is at y = 0
+    std::map<long, double> top;  // per lattice column
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (q.kind[i] == Kind::Fluid) {
+            const long c = std::lround(q.position[i].x / l0 - 0.5);
+            top[c] = std::max(top[c], q.position[i].y);
+        }
+    Workspace w = make_workspace(p);
+    step(s, p, w);
+    StretchedFlags f;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        if (q.kind[i] != Kind::Fluid) continue;
+        ++f.fluid;
+        if (!q.surface[i]) continue;
+        ++f.flagged;
+        f.below_the_top += q.position[i].y < top[std::lround(q.position[i].x / l0 - 0.5)] - 2.1 * l0;
+    }
+    return f;
+}
+
+// A melt slightly expanded is not a free surface inside (params.hpp, surface_asymmetry): by
+// density alone nearly every particle of the stretched film is flagged and takes a
+// normal-stress row with an arbitrary normal instead of continuity (that made case E's coarse
+// pair at 0.72 mm diverge); with the asymmetry only the film's top is.
+TEST(MpsLevelling, CoupledSurfaceIsNotInsideAnExpandedMelt) {
+    const StretchedFlags by_density = flags_of_stretched_film(0.0);
+    const StretchedFlags lopsided = flags_of_stretched_film(Params{}.coupled.surface_asymmetry);
+    EXPECT_GT(by_density.flagged, 0.8 * by_density.fluid);
+    EXPECT_GT(by_density.below_the_top, 0.3 * by_density.fluid);
+    EXPECT_EQ(lopsided.below_the_top, 0);
+    EXPECT_GE(lopsided.flagged, 20);  // the top of each of the 20 columns
+    EXPECT_LT(lopsided.flagged, 0.5 * lopsided.fluid);
 }
 
 }  // namespace
