@@ -143,8 +143,8 @@ nlohmann::json probability_json(const planning::GapProbability& p) {
 }
 
 /// For MPS runs with surface tension: the solver's capillary creep is faster than Stokes
-/// theory and the coupled step lays wider roads (README, MPS known shortfalls and spacing
-/// section), so the critical spacing found is uncertain; empty else.
+/// theory and the coupled step does not yet settle a pair (README, MPS known shortfalls and
+/// spacing section), so the critical spacing found is uncertain; empty else.
 std::string capillary_note(const planning::RecommendInput& in) {
     if (!in.runs || !in.process.surface_tension) return {};
     return std::string(scenes::kCapillaryCreepNote) + " (README, spacing section, speed)";

@@ -103,9 +103,10 @@ inline constexpr double kMeltSurfaceCorrection = 0.68;
 /// wider roads (README, deposition scenes and spacing section).
 inline constexpr const char* kCapillaryCreepNote =
     "the simulated capillary creep that rounds and joins the roads runs 11-56 times faster than "
-    "Stokes theory (more at finer spacings), and the experimental coupled solver "
-    "(simulate --coupled-stokes), whose creep is near that rate, widens the roads instead (case "
-    "E's critical spacing: 0.69-0.70 mm here, above 0.74 mm with it at coarse): read a "
+    "Stokes theory (more at finer spacings); the experimental coupled solver "
+    "(simulate --coupled-stokes), whose creep is near that rate, keeps the roads near the "
+    "nozzle's width but is not yet stable enough to settle a pair (case E's critical spacing: "
+    "0.69-0.70 mm here, anywhere from below 0.70 to above 0.74 mm with it at coarse): read a "
     "simulated critical spacing as uncertain by about 0.05 mm";
 
 /// The Eq. 19 calibration of the spec's scenes (all 1 without surface tension): the same for
