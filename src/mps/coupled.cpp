@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "mps/phases.hpp"
@@ -106,14 +107,36 @@ void velocity_difference_row(const Context& c, std::size_t i, int row, System& s
         }
         self += k;
     });
-    sys.entries.emplace_back(row, c.n.velocity[i], -self.x);
-    sys.entries.emplace_back(row, c.n.velocity[i] + 1, -self.y);
+    if (c.n.velocity[i] >= 0) {
+        sys.entries.emplace_back(row, c.n.velocity[i], -self.x);
+        sys.entries.emplace_back(row, c.n.velocity[i] + 1, -self.y);
+    } else {
+        sys.rhs[row] += dot(self, q.velocity[i]);  // a wall's own velocity, frozen fluid at rest
+    }
 }
 
+/// Viscosity and density of the continuity row's stabilisation: the particle's own for moving
+/// fluid, the Eq. 10-weighted mean of its moving fluid neighbours' for walls and frozen fluid.
+std::pair<double, double> row_viscosity_density(const Context& c, std::size_t i) {
+    if (c.n.velocity[i] >= 0) return {c.s.particles.viscosity[i], c.w.density[i]};
+    double mu = 0.0, rho = 0.0, total = 0.0;
+    for_neighbours(c.s, c.p, c.w, i, density_radius(c.p), [&](std::size_t j, Vec2, double, double wij) {
+        if (c.n.velocity[j] < 0) return;
+        mu += wij * c.s.particles.viscosity[j];
+        rho += wij * c.w.density[j];
+        total += wij;
+    });
+    return {mu / total, rho / total};
+}
+
+/// Continuity, D u - tau <lap P> = delta_c (n - n0) / (n0 dt), for moving fluid and, with
+/// CoupledParams::wall_continuity, for walls and frozen fluid beside moving fluid (as the
+/// split step's pressure rows do), whose own velocity is known.
 void continuity_row(const Context& c, std::size_t i, System& sys) {
     const int row = c.n.pressure[i];
     velocity_difference_row(c, i, row, sys, [](Vec2 e, Vec2) { return e; });
-    const double mu = c.s.particles.viscosity[i], rho = c.w.density[i], l0 = c.p.kernel.spacing_m;
+    const auto [mu, rho] = row_viscosity_density(c, i);
+    const double l0 = c.p.kernel.spacing_m;
     const double tau = c.tau_scale * l0 * l0 / (mu + rho * l0 * l0 / c.dt);
     double diag = 0.0;
     for_neighbours(c.s, c.p, c.w, i, laplacian_radius(c.p), [&](std::size_t j, Vec2, double, double wij) {
@@ -145,8 +168,17 @@ void surface_row(const Context& c, std::size_t i, System& sys) {
     velocity_difference_row(c, i, row, sys, [&](Vec2 e, Vec2) { return (-mu2 * dot(n, e)) * n; });
 }
 
-/// Walls and frozen fluid: P_i = sum_j w_ij (P_j + rho g . (r_i - r_j)) / sum_j w_ij over the
-/// moving fluid within the density radius (0 without any).
+bool beside_moving_fluid(const Context& c, std::size_t i) {
+    bool any = false;
+    for_neighbours(c.s, c.p, c.w, i, density_radius(c.p), [&](std::size_t j, Vec2, double, double) {
+        any = any || c.n.velocity[j] >= 0;
+    });
+    return any;
+}
+
+/// Walls and frozen fluid on the surface or away from moving fluid (or every one of them
+/// without CoupledParams::wall_continuity): P_i = sum_j w_ij (P_j + rho g . (r_i - r_j)) /
+/// sum_j w_ij over the moving fluid within the density radius (0 without any).
 void boundary_row(const Context& c, std::size_t i, System& sys) {
     const int row = c.n.pressure[i];
     sys.entries.emplace_back(row, row, 1.0);
@@ -225,7 +257,8 @@ void solve_coupled(State& s, const Params& p, Workspace& w, double dt, StepRepor
             if (q.surface[i]) surface_row(c, i, sys);
             else continuity_row(c, i, sys);
         } else if (n.pressure[i] >= 0) {
-            boundary_row(c, i, sys);
+            if (p.coupled.wall_continuity && !q.surface[i] && beside_moving_fluid(c, i)) continuity_row(c, i, sys);
+            else boundary_row(c, i, sys);
         }
     }
     Eigen::SparseMatrix<double> a(n.size, n.size);

@@ -9,7 +9,9 @@
 // D the divergence sum_j (u_j - u_i) . e_ij (e_ij = (d / n0) r_ij w_ij / r_ij^2), walls by
 // their no-slip ghosts, n the outward normal; the surface rows are the normal-stress balance of
 // a free surface whose tension is a body force (Scriven 1960), which the projection's P = 0
-// cannot hold. Walls' and frozen fluid's pressures are the Eq. 10-weighted mean of their fluid
+// cannot hold. Walls and frozen fluid beside moving fluid take continuity rows of their own
+// (their velocity known), as the split step's pressure rows do, so melt pressed into them is
+// pushed back; on the surface, their pressure is the Eq. 10-weighted mean of their fluid
 // neighbours' (plus the hydrostatic difference; Adami, Hu & Adams 2012). tau = tau_factor l0^2
 // / (mu + rho l0^2 / dt) is a Brezzi-Pitkaranta pressure stabilisation (the lattice's
 // checkerboard is in the null space of G). A particle is on the free surface when its number

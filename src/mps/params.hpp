@@ -170,6 +170,11 @@ struct CoupledParams {
     /// before the step fails (the scenes' regular but ill-conditioned systems, melt beside
     /// frozen particles at 1e7 Pa s, reach about 1e-6).
     double residual_tolerance = 1e-3;
+    /// Walls and frozen fluid beside moving fluid, off the surface, take continuity rows
+    /// (their number density pushes the melt back, as the split step's pressure rows do);
+    /// else their pressure is the weighted mean of their moving fluid neighbours'. With the
+    /// mean alone melt pressed into a wall went on into it (README, MPS).
+    bool wall_continuity = true;
 };
 
 struct Params {

@@ -152,5 +152,35 @@ TEST(MpsLevelling, CoupledSurfaceIsNotInsideAnExpandedMelt) {
     EXPECT_LT(lopsided.flagged, 0.5 * lopsided.fluid);
 }
 
+/// Vertical velocity after one coupled step of a bottom-row particle of the film (no surface
+/// tension) pressed 0.4 l0 towards the floor.
+double velocity_of_pressed_particle(bool wall_continuity) {
+    Params p;
+    State s = levelling_film_scene(30e-6, 20, 5, newtonian_fluid(1200.0, 1000.0, 0.03), p);
+    p.viscosity.mode = ViscosityMode::Coupled;
+    p.coupled.wall_continuity = wall_continuity;
+    p.coupled.density_weight = 0.2;  // as the scenes run it
+    p.surface_tension.enabled = false;
+    const double l0 = p.kernel.spacing_m;
+    auto& q = s.particles;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (q.kind[i] == Kind::Fluid && norm(q.position[i] - Vec2{10.5 * l0, 0.5 * l0}) < 0.1 * l0) k = i;
+    EXPECT_EQ(q.kind[k], Kind::Fluid);
+    q.position[k].y -= 0.4 * l0;
+    Workspace w = make_workspace(p);
+    step(s, p, w);
+    return q.velocity[k].y;
+}
+
+// Walls beside moving melt take continuity rows (params.hpp, wall_continuity), as the split
+// step's pressure rows do: the floor's particles, crowded by the pressed one, push it back.
+// With the walls' pressure copied from the melt's the particle went on into the floor
+// (-0.16 mm/s against +0.84; case E's pairs at standard failed with particles in the bed).
+TEST(MpsLevelling, CoupledWallRowsPushBackMeltPressedIntoTheFloor) {
+    EXPECT_GT(velocity_of_pressed_particle(true), 1e-4);
+    EXPECT_LT(velocity_of_pressed_particle(false), 0.0);
+}
+
 }  // namespace
 }  // namespace roadfuse::mps
