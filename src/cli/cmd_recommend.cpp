@@ -143,7 +143,7 @@ nlohmann::json probability_json(const planning::GapProbability& p) {
 }
 
 /// For MPS runs with surface tension: the solver's capillary creep is faster than Stokes
-/// theory and the coupled step does not yet settle a pair (README, MPS known shortfalls and
+/// theory and the coupled step joins roads further apart (README, MPS known shortfalls and
 /// spacing section), so the critical spacing found is uncertain; empty else.
 std::string capillary_note(const planning::RecommendInput& in) {
     if (!in.runs || !in.process.surface_tension) return {};

@@ -104,10 +104,9 @@ inline constexpr double kMeltSurfaceCorrection = 0.68;
 inline constexpr const char* kCapillaryCreepNote =
     "the simulated capillary creep that rounds and joins the roads runs 11-56 times faster than "
     "Stokes theory (more at finer spacings); the experimental coupled solver "
-    "(simulate --coupled-stokes), whose creep is near that rate, keeps the roads near the "
-    "nozzle's width but is not yet stable enough to settle a pair (case E's critical spacing: "
-    "0.69-0.70 mm here, anywhere from below 0.70 to above 0.74 mm with it at coarse): read a "
-    "simulated critical spacing as uncertain by about 0.05 mm";
+    "(simulate --coupled-stokes), whose creep is near that rate, joins roads further apart "
+    "(case E's critical spacing at standard: 0.69-0.70 mm here, 0.73-0.74 mm with it): read a "
+    "simulated critical spacing as uncertain by about 0.04 mm";
 
 /// The Eq. 19 calibration of the spec's scenes (all 1 without surface tension): the same for
 /// every road of one fluid and fidelity. kMeltSurfaceCorrection for a melt at the capped
