@@ -43,6 +43,7 @@ struct RecommendOptions {
     double delay_s = 1.0;
     std::string substrate = "bed";
     bool surface_tension = true;
+    bool coupled_stokes = false;
     std::optional<std::string> bed_contact;
     std::string bed_surface = "none";
     std::optional<double> position_error_mm;
@@ -114,9 +115,14 @@ planning::RecommendInput make_input(const RecommendOptions& o) {
     in.process.delay_s = non_negative(o.delay_s, "--delay");
     in.process.on_bed = o.substrate == "bed";
     in.process.surface_tension = o.surface_tension;
+    in.process.coupled_stokes = o.coupled_stokes;
     BedChoice bed = parse_bed_options(o.bed_contact, o.bed_surface);
     in.process.bed_contact_w_m2_k = bed.contact_w_m2_k;
     in.process.bed_surface = std::move(bed.surface);
+    if (o.coupled_stokes && in.fidelity == planning::Fidelity::geometric)
+        throw InputError({"", std::nullopt, "--coupled-stokes"},
+                         "--coupled-stokes: needs a particle fidelity (coarse, standard, fine or "
+                         "reference); the geometric model solves no flow");
     if (in.fidelity != planning::Fidelity::geometric) {
         in.runs = std::make_shared<planning::MpsRunCount>();
         // the simulated outline resolves gaps to one particle spacing
@@ -147,6 +153,7 @@ nlohmann::json probability_json(const planning::GapProbability& p) {
 /// spacing section), so the critical spacing found is uncertain; empty else.
 std::string capillary_note(const planning::RecommendInput& in) {
     if (!in.runs || !in.process.surface_tension) return {};
+    if (in.process.coupled_stokes) return std::string(scenes::kCoupledStokesNote) + " (README, spacing section, speed)";
     return std::string(scenes::kCapillaryCreepNote) + " (README, spacing section, speed)";
 }
 
@@ -157,7 +164,8 @@ nlohmann::json simulations_json(const planning::RecommendInput& in) {
     nlohmann::json j = {{"runs", in.runs->runs}, {"steps", in.runs->steps},
                         {"wall_s", in.runs->wall_s}, {"delay_s", p.delay_s},
                         {"substrate", p.on_bed ? "bed" : "layer"},
-                        {"surface_tension", p.surface_tension}};
+                        {"surface_tension", p.surface_tension},
+                        {"coupled_stokes", p.coupled_stokes}};
     j["bed_surface"] = nullptr;
     if (p.bed_surface) j["bed_surface"] = p.bed_surface->file;
     j["bed_contact_w_m2_k"] = nullptr;  // perfect contact
@@ -239,7 +247,8 @@ void print_text(const planning::RecommendInput& in, const planning::Recommendati
                   << "\n"
                   << "bed                  "
                   << bed_summary(in.process.bed_contact_w_m2_k, in.process.bed_surface)
-                  << "; surface tension " << (in.process.surface_tension ? "on" : "off") << "\n";
+                  << "; surface tension " << (in.process.surface_tension ? "on" : "off")
+                  << (in.process.coupled_stokes ? "; velocity and pressure coupled" : "") << "\n";
     if (const std::string note = capillary_note(in); !note.empty())
         std::cout << "note                 " << note << "\n";
     std::cout
@@ -349,6 +358,8 @@ void add_recommend(CLI::App& app, Runner& run) {
         ->capture_default_str();
     cmd->add_flag("--surface-tension,!--no-surface-tension", o->surface_tension,
                   "MPS fidelities: solve surface tension (Eq. 19; default on)");
+    cmd->add_flag("--coupled-stokes", o->coupled_stokes,
+                  "MPS fidelities: solve velocity and pressure together (experimental, slow)");
     cmd->add_option("--bed-contact", o->bed_contact,
                     "MPS fidelities: road/bed thermal contact conductance, W/(m^2 K), or 'perfect' (default: the --bed-surface file's, else an estimated 1000)");
     cmd->add_option("--bed-surface", o->bed_surface,

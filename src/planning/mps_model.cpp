@@ -101,6 +101,7 @@ std::string rerun_command(const scenes::SceneSpec& s, double spacing_m) {
       << (s.substrate == scenes::Substrate::bed ? "bed" : "layer") << " --material "
       << s.material.name << " --fidelity " << s.fidelity.name;
     if (!s.surface_tension) o << " --no-surface-tension";
+    if (s.coupled_stokes) o << " --coupled-stokes";
     if (s.bed_contact_w_m2_k) {
         o << " --bed-contact ";
         if (std::isinf(*s.bed_contact_w_m2_k)) o << "perfect";
@@ -133,6 +134,7 @@ scenes::SceneSpec pair_scene_spec(const geometry::RoadSection& road, const PairP
     s.material = m;
     s.substrate = p.on_bed ? scenes::Substrate::bed : scenes::Substrate::layer;
     s.surface_tension = p.surface_tension;
+    s.coupled_stokes = p.coupled_stokes;
     s.bed_contact_w_m2_k = p.bed_contact_w_m2_k;
     s.bed_surface = p.bed_surface;
     s.fidelity = scenes::fidelity_from_name(fidelity);

@@ -25,6 +25,8 @@ struct PairProcess {
     bool on_bed = true;        ///< false: on the previous layer
     double hole_diameter_m = 0.4e-3;  ///< the nozzle's
     bool surface_tension = true;      ///< Eq. 19 in both roads' scenes
+    /// Velocity and pressure solved together (scenes::SceneSpec::coupled_stokes, experimental).
+    bool coupled_stokes = false;
     /// Road/bed thermal contact conductance, W/(m^2 K), as scenes::SceneSpec's: empty, the
     /// surface file's or the default estimate; scenes::kPerfectBedContact, a perfect contact.
     std::optional<double> bed_contact_w_m2_k;

@@ -108,6 +108,12 @@ inline constexpr const char* kCapillaryCreepNote =
     "(case E's critical spacing at standard: 0.69-0.70 mm here, 0.73-0.74 mm with it): read a "
     "simulated critical spacing as uncertain by about 0.04 mm";
 
+/// The same for runs with the coupled step, whose creep is near the Stokes rate.
+inline constexpr const char* kCoupledStokesNote =
+    "velocity and pressure solved together (experimental): the capillary creep runs near the "
+    "Stokes rate, but at coarse a joint narrower than one particle spacing decides the state, so "
+    "the critical spacing is only resolved from standard up (case E: 0.73-0.74 mm there)";
+
 /// The Eq. 19 calibration of the spec's scenes (all 1 without surface tension): the same for
 /// every road of one fluid and fidelity. kMeltSurfaceCorrection for a melt at the capped
 /// Ohnesorge number, else mps::relaxed_surface_corrections (a relaxed film, about a second).

@@ -197,6 +197,7 @@ TEST(CliRecommend, BadInputExitsTwoNamingTheOption) {
                           Case{kCaseE + " --road-shape oval", "--road-shape"},
                           Case{kCaseE + " --current-spacing 0", "--current-spacing"},
                           Case{kCaseE + " --fidelity coarse --bed-contact -5", "--bed-contact -5"},
+                          Case{kCaseE + " --coupled-stokes", "--coupled-stokes: needs a particle fidelity"},
                           Case{"recommend --height 0.2 --area 0.1 --width 0.5 --speed 18", "excludes"}}) {
         const auto r = run_cli(c.args);
         EXPECT_EQ(r.exit_code, 2) << c.args;

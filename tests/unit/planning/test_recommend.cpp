@@ -100,6 +100,9 @@ TEST(MpsModel, PairSceneSpecCarriesSurfaceTensionAndBedContact) {
     EXPECT_FALSE(s.surface_tension);
     ASSERT_TRUE(s.bed_contact_w_m2_k.has_value());
     EXPECT_DOUBLE_EQ(*s.bed_contact_w_m2_k, 300.0);
+    EXPECT_FALSE(s.coupled_stokes);
+    p.coupled_stokes = true;
+    EXPECT_TRUE(pair_scene_spec(kCaseE, p, onyx, "standard").coupled_stokes);
 }
 
 TEST(Recommend, BadValuesAreRefused) {
@@ -179,6 +182,10 @@ TEST(MpsModel, RerunCommandCarriesTheScenePhysicsAndTheExactSpacing) {
     EXPECT_NE(c.find("--fidelity reference"), std::string::npos) << c;
     EXPECT_EQ(c.find("--no-surface-tension"), std::string::npos) << c;  // the defaults
     EXPECT_EQ(c.find("--bed-contact"), std::string::npos) << c;
+    EXPECT_EQ(c.find("--coupled-stokes"), std::string::npos) << c;
+    s.coupled_stokes = true;
+    EXPECT_NE(rerun_command(s, spacing_m).find("--coupled-stokes"), std::string::npos);
+    s.coupled_stokes = false;
     s.surface_tension = false;
     s.bed_contact_w_m2_k = scenes::kPerfectBedContact;
     c = rerun_command(s, spacing_m);
