@@ -99,8 +99,8 @@ inline constexpr double kMeltSurfaceCorrection = 0.68;
 
 /// What a result simulated with the split step must be read with: its capillary creep in a
 /// melt runs 11-56 times faster than Stokes theory (the capillary-levelling benchmark, more at
-/// finer spacings), and the experimental coupled step, whose creep is near that rate, lays
-/// wider roads (README, deposition scenes and spacing section).
+/// finer spacings), and the experimental coupled step, whose creep is near that rate, joins
+/// case E's roads further apart (README, deposition scenes and spacing section).
 inline constexpr const char* kCapillaryCreepNote =
     "the simulated capillary creep that rounds and joins the roads runs 11-56 times faster than "
     "Stokes theory (more at finer spacings); the experimental coupled solver "
