@@ -93,7 +93,7 @@ std::string cache_key(const ConditionClass& c, const std::string& material, cons
     const planning::PairProcess p;
     const scenes::BedContact hc = scenes::bed_contact_in_effect(p.bed_contact_w_m2_k, p.bed_surface);
     s << "|surface tension " << p.surface_tension << "|bed contact "
-      << (hc.w_m2_k ? *hc.w_m2_k : 0.0);
+      << (hc.w_m2_k ? *hc.w_m2_k : 0.0) << "|coupled stokes " << o.coupled_stokes;
     return s.str();
 }
 

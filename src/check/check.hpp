@@ -60,6 +60,9 @@ struct CheckOptions {
     std::string cache_dir;                    ///< empty: no cache
     std::optional<int> max_simulations;
     bool simulate_all = false;                ///< particle model for every class, not only undecided
+    /// The particle model's pair scenes solve velocity and pressure together (experimental;
+    /// scenes::SceneSpec::coupled_stokes): part of the cache key and of the report's note.
+    bool coupled_stokes = false;
     int threads = 0;                          ///< 0: all cores
     std::optional<double> time_limit_s;       ///< no simulation is started after this
     double margin_m = 0.011e-3;               ///< for the recommendation

@@ -21,6 +21,7 @@ ParticleModel mps_particle_model(const materials::Material& material,
         process.first_area_m2 = c.area_first_m2;
         process.on_bed = c.on_bed;
         process.hole_diameter_m = o.nozzle_m;
+        process.coupled_stokes = o.coupled_stokes;
         const auto spec = planning::pair_scene_spec(road, process, material, o.fidelity);
         const planning::CrossSectionModel model = planning::mps_cross_section_model(spec);
         Prediction p;

@@ -19,6 +19,7 @@ struct ParticleModelOptions {
     double void_tolerance = 0.02;
     double resolution_m = 0.01e-3;      ///< of the critical and full-fusion spacings
     bool search_fused = false;          ///< search the spacings of fused classes too
+    bool coupled_stokes = false;        ///< velocity and pressure together (experimental)
     CheckOptions screen{};              ///< for the geometric spacings of fused classes
 };
 

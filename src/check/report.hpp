@@ -12,6 +12,7 @@ namespace roadfuse::check {
 
 struct ReportOptions {
     std::string material;
+    bool coupled_stokes = false;  ///< the simulations solved velocity and pressure together
     geometry::GapState flag_from = geometry::GapState::partial;  ///< states listed as findings
     int max_findings = 40;   ///< text report: further flagged groups are counted, not listed
     int worst_layers = 5;
@@ -19,7 +20,8 @@ struct ReportOptions {
 
 void write_text_report(std::ostream& out, const CheckResult& r, const ReportOptions& o);
 
-/// Keys: pairs_checked, classes, simulated_classes, cache_hits, summary {fused, partial,
+/// Keys: pairs_checked, classes, simulated_classes, cache_hits, capillary_note (null when
+/// nothing was simulated), coupled_stokes, summary {fused, partial,
 /// separated}, findings [{layer, z_mm, lines, features, spacing_mm, layer_height_mm, state,
 /// void_fraction, critical_spacing_mm, model}], one per checked pair.
 nlohmann::json json_report(const CheckResult& r, const ReportOptions& o);

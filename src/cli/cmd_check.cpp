@@ -43,6 +43,7 @@ struct CheckCliOptions {
     bool no_cache = false;
     std::optional<int> max_simulations;
     bool simulate_all = false;
+    bool coupled_stokes = false;
     int threads = 0;
     std::optional<double> nozzle_mm;
     std::optional<double> filament_mm;
@@ -181,6 +182,9 @@ int run_check_command(const CheckCliOptions& o) {
     c.simulate_all = o.simulate_all;
     if (c.simulate_all && c.fidelity == "geometric")
         throw InputError("--simulate-all: needs a particle --fidelity (coarse, standard, fine or reference)");
+    c.coupled_stokes = o.coupled_stokes;
+    if (c.coupled_stokes && c.fidelity == "geometric")
+        throw InputError("--coupled-stokes: needs a particle --fidelity (coarse, standard, fine or reference)");
     c.threads = o.threads;
     c.margin_m = o.margin_mm * 1e-3;
     c.features = o.features;
@@ -191,6 +195,7 @@ int run_check_command(const CheckCliOptions& o) {
         pm.fidelity = c.fidelity;
         if (analysis.nozzle_m > 0.0) pm.nozzle_m = analysis.nozzle_m;
         pm.void_tolerance = c.void_tolerance;
+        pm.coupled_stokes = c.coupled_stokes;
         pm.screen = c;
         c.particle_model = check::mps_particle_model(material, pm);
     }
@@ -200,6 +205,7 @@ int run_check_command(const CheckCliOptions& o) {
 
     check::ReportOptions ro;
     ro.material = material.name;
+    ro.coupled_stokes = c.coupled_stokes;
     if (!o.csv.empty())
         write_file_atomic(o.csv, [&](std::ostream& out) { check::write_csv_report(out, r); });
     std::vector<std::string> maps;
@@ -256,6 +262,8 @@ void add_check(CLI::App& app, Runner& run) {
     cmd->add_option("--max-simulations", o->max_simulations, "Cap on particle simulations");
     cmd->add_flag("--simulate-all", o->simulate_all,
                   "Simulate every class at the particle fidelity, not only the undecided ones");
+    cmd->add_flag("--coupled-stokes", o->coupled_stokes,
+                  "Particle fidelities: solve velocity and pressure together (experimental, slow)");
     cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
     cmd->add_option("--nozzle", o->nozzle_mm, "Nozzle diameter, mm (default: from the G-code)");
     cmd->add_option("--filament-diameter", o->filament_mm, "Filament diameter, mm (default: from the G-code)");

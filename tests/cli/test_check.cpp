@@ -105,6 +105,7 @@ TEST(CheckCli, JsonHasTheDocumentedKeys) {
         EXPECT_TRUE(j.contains(k)) << k;
     EXPECT_EQ(j["summary"]["partial"], 1);
     EXPECT_TRUE(j["capillary_note"].is_null());  // nothing simulated at geometric fidelity
+    EXPECT_EQ(j["coupled_stokes"], false);
     const auto& f = j["findings"].at(0);
     for (const char* k : {"layer", "z_mm", "lines", "features", "spacing_mm", "layer_height_mm",
                           "state", "void_fraction", "critical_spacing_mm", "model"})
@@ -216,6 +217,9 @@ TEST(CheckCli, SimulateAllSimulatesADecidedClass) {
     for (const auto& f : j["findings"])
         EXPECT_EQ(f["model"].get<std::string>().rfind("coarse", 0), 0u) << f["model"];
     EXPECT_EQ(run_cli("check --no-cache --simulate-all " + sample("paper-case-d-two-roads.gcode")).exit_code, 2);
+    const auto coupled = run_cli("check --no-cache --coupled-stokes " + sample("paper-case-d-two-roads.gcode"));
+    EXPECT_EQ(coupled.exit_code, 2);
+    EXPECT_NE(coupled.err.find("--coupled-stokes: needs a particle --fidelity"), std::string::npos) << coupled.err;
 }
 
 TEST(CheckCli, BadInputExitsTwo) {

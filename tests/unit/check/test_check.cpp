@@ -80,6 +80,33 @@ TEST(Check, CacheHitsOnTheSecondRunAndResultsAgree) {
     fs::remove_all(dir);
 }
 
+// The cache key holds the pair scenes' physics: results simulated with the split step are not
+// reused for a run with velocity and pressure coupled, nor the other way round.
+TEST(Check, CoupledStokesRunsDoNotShareCachedResultsWithSplitStepRuns) {
+    const fs::path dir = fs::temp_directory_path() / ("roadfuse-check-coupled-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    CheckOptions o;
+    o.cache_dir = dir.string();
+    o.fidelity = "coarse";
+    o.undecided_band_m = 1.0;  // everything undecided
+    o.threads = 1;
+    o.particle_model = [](const Conditions&) {
+        Prediction p;
+        p.state = GapState::separated;
+        p.model = "stub-for-test";
+        return p;
+    };
+    const auto split = check_sample("square-sound.gcode", o);
+    EXPECT_EQ(split.cache_hits, 0);
+    EXPECT_EQ(check_sample("square-sound.gcode", o).cache_hits, static_cast<int>(split.classes.size()));
+    o.coupled_stokes = true;
+    const auto coupled = check_sample("square-sound.gcode", o);
+    EXPECT_EQ(coupled.cache_hits, 0);
+    EXPECT_EQ(coupled.simulated_classes, static_cast<int>(coupled.classes.size()));
+    EXPECT_EQ(check_sample("square-sound.gcode", o).cache_hits, static_cast<int>(coupled.classes.size()));
+    fs::remove_all(dir);
+}
+
 TEST(Check, ParticleFidelityWithoutAParticleModelIsAnInputError) {
     CheckOptions o;
     o.fidelity = "standard";
