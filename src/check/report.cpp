@@ -15,12 +15,6 @@ namespace {
 
 using geometry::GapState;
 
-/// How the simulated classes must be read (scenes/road_scene.hpp): the split step's creep, or
-/// the coupled step's resolution.
-const char* simulation_note(const ReportOptions& o) {
-    return o.coupled_stokes ? scenes::kCoupledStokesNote : scenes::kCapillaryCreepNote;
-}
-
 std::string fmt(double v, int digits) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(digits) << v;
@@ -151,7 +145,7 @@ void write_text_report(std::ostream& out, const CheckResult& r, const ReportOpti
         << " layers, " << r.checked_pairs.size() << " pairs in " << r.classes.size()
         << " condition classes (" << r.simulated_classes << " simulated, " << r.cache_hits
         << " from cache), material " << o.material << "\n";
-    if (r.simulated_classes + r.cache_hits > 0) out << "note: " << simulation_note(o) << "\n";
+    if (r.simulated_classes + r.cache_hits > 0) out << "note: " << scenes::simulated_spacing_note(o.coupled_stokes) << "\n";
     if (r.undecided_left_to_geometric > 0)
         out << "note: " << r.undecided_left_to_geometric
             << " undecided classes were left to the geometric model (--max-simulations)\n";
@@ -233,7 +227,7 @@ nlohmann::json json_report(const CheckResult& r, const ReportOptions& o) {
     j["cache_hits"] = r.cache_hits;
     j["undecided_left_to_geometric"] = r.undecided_left_to_geometric;
     j["capillary_note"] = r.simulated_classes + r.cache_hits > 0
-                              ? nlohmann::json(simulation_note(o))
+                              ? nlohmann::json(scenes::simulated_spacing_note(o.coupled_stokes))
                               : nlohmann::json();
     j["coupled_stokes"] = o.coupled_stokes;
     j["simulation_failures"] = nlohmann::json::array();

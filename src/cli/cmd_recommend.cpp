@@ -148,13 +148,13 @@ nlohmann::json probability_json(const planning::GapProbability& p) {
     return {{"spacing_mm", p.spacing_m * 1e3}, {"p_gap", p.p_gap}, {"p_separated", p.p_separated}};
 }
 
-/// For MPS runs with surface tension: the solver's capillary creep is faster than Stokes
-/// theory and the coupled step joins roads further apart (README, MPS known shortfalls and
-/// spacing section), so the critical spacing found is uncertain; empty else.
+/// For MPS runs with surface tension: how their critical spacing must be read (the split
+/// step's capillary creep is faster than Stokes theory, the coupled step does not resolve the
+/// joint at coarse; README, MPS known shortfalls and spacing section); empty else.
 std::string capillary_note(const planning::RecommendInput& in) {
     if (!in.runs || !in.process.surface_tension) return {};
-    if (in.process.coupled_stokes) return std::string(scenes::kCoupledStokesNote) + " (README, spacing section, speed)";
-    return std::string(scenes::kCapillaryCreepNote) + " (README, spacing section, speed)";
+    return std::string(scenes::simulated_spacing_note(in.process.coupled_stokes)) +
+           " (README, spacing section, speed)";
 }
 
 /// The MPS runs and the bed and physics they were made with.

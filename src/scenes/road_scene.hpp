@@ -114,6 +114,12 @@ inline constexpr const char* kCoupledStokesNote =
     "Stokes rate, but at coarse a joint narrower than one particle spacing decides the state, so "
     "the critical spacing is only resolved from standard up (case E: 0.73-0.74 mm there)";
 
+/// The note for simulated spacings: the coupled step's with `coupled_stokes`, else the split
+/// step's creep.
+inline const char* simulated_spacing_note(bool coupled_stokes) {
+    return coupled_stokes ? kCoupledStokesNote : kCapillaryCreepNote;
+}
+
 /// The Eq. 19 calibration of the spec's scenes (all 1 without surface tension): the same for
 /// every road of one fluid and fidelity. kMeltSurfaceCorrection for a melt at the capped
 /// Ohnesorge number, else mps::relaxed_surface_corrections (a relaxed film, about a second).
